@@ -1,0 +1,131 @@
+//! `cargo run --release --bin package`: writes target/fmu/ArmController.fmu and
+//! target/fmu/ArmPlant.fmu, each holding its modelDescription.xml, the shared library under
+//! binaries/linux64/<modelIdentifier>.so and documentation/index.html.
+
+use ftc_fmu::models::controller::ArmController;
+use ftc_fmu::models::description::{Causality, Kind, ModelDescription};
+use ftc_fmu::models::plant::ArmPlant;
+use ftc_fmu::models::Model;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use zip::write::SimpleFileOptions;
+
+const PAPER: &str = "D. T. Tran, T. V. Nguyen, Q. D. Le, H.-J. Kang, \
+    <em>Observer-Based Fault-Tolerant Control for Uncertain Robot Manipulators without Velocity Measurements</em>, \
+    Actuators 2024, 13, 207";
+
+const WIRING: &str = "\
+At every communication point t_k (h = 1 ms reproduces the paper):
+  q   = plant.get(q[1], q[2])
+  controller.set(q[1], q[2]) = q
+  tau = controller.get(tau[1], tau[2])     # computed from this q: direct feedthrough
+  plant.set(tau[1], tau[2]) = tau
+  controller.doStep(t_k, h); plant.doStep(t_k, h)
+
+With fmpy:
+  from fmpy import simulate_fmu            # each FMU alone
+  simulate_fmu('ArmPlant.fmu', start_values={'fault': 2})
+  # closed loop: see python/ftc_master.py in the ftc-fmu repository";
+
+fn overview(model: &str) -> &'static str {
+    match model {
+        "ArmController" => "The extended state observer (ESO, eq. 5) estimates the joint velocities and the lumped \
+            unknown input (friction, disturbance and actuator fault) from measured positions alone; a computed-torque \
+            controller uses these estimates. <code>law</code> selects plain CTC, CTC with the traditional ESO \
+            compensator (Appendix A), or the paper's proposed compensator (eq. 16). The torque <code>tau</code> \
+            depends directly on the input <code>q</code>: set <code>q</code>, then read <code>tau</code>, then step. \
+            Each <code>fmi2DoStep</code> advances the observer by one forward-Euler step with that <code>q</code> and \
+            <code>tau</code>, as the paper's 1 kHz digital controller does.",
+        _ => "The paper's 2-DOF planar arm M(q)q&#776; + C(q,q&#775;)q&#775; + G(q) + Fr(q&#775;) + &tau;d = &tau; with \
+            friction, disturbance and an injected actuator fault &Phi; = &kappa;(t &minus; Tf)&Theta;(q, q&#775;, t) \
+            added to the acceleration (eqs. 1&ndash;3). <code>fault</code> selects none, the incipient fault of case 1 \
+            or the abrupt fault of case 2; each profile keeps its own parameters with the paper's values. The torque \
+            input is held over each communication step, which is integrated with classical RK4 in substeps of at most \
+            0.1 ms (split at the fault onsets), so any step size is accurate.",
+    }
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+}
+
+fn documentation(d: &ModelDescription) -> String {
+    let mut rows = String::new();
+    for v in d.variables {
+        let causality = match v.causality {
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculated parameter",
+        };
+        let kind = match v.kind {
+            Kind::Real => "Real",
+            Kind::Integer => "Integer",
+            Kind::Boolean => "Boolean",
+            Kind::Enumeration => "Enumeration",
+        };
+        rows.push_str(&format!(
+            "<tr><td><code>{}</code></td><td>{}</td><td>{causality} ({:?})</td><td>{kind}</td><td>{}</td><td>{}</td></tr>\n",
+            escape(v.name),
+            v.value_reference,
+            v.variability,
+            escape(v.unit),
+            escape(v.description)
+        ));
+    }
+    format!(
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{id}</title>\
+         <style>body{{font-family:sans-serif;max-width:70em;margin:2em auto}}td,th{{border-bottom:1px solid #ccc;padding:.2em .5em;text-align:left}}</style></head><body>\n\
+         <h1>{id}</h1>\n<p>{overview}</p>\n<p>Paper: {PAPER}.</p>\n\
+         <p>FMI 2.0 co-simulation, GUID <code>{guid}</code>. Default experiment: 0 to {stop} s with a {step} s step.</p>\n\
+         <h2>Variables</h2>\n<table><tr><th>name</th><th>value reference</th><th>causality (variability)</th><th>type</th><th>unit</th><th>description</th></tr>\n{rows}</table>\n\
+         <h2>Wiring the two FMUs</h2>\n<pre>{wiring}</pre>\n</body></html>\n",
+        id = d.model_identifier,
+        overview = overview(d.model_identifier),
+        guid = d.guid,
+        stop = d.default_stop_time,
+        step = d.default_step_size,
+        wiring = escape(WIRING),
+    )
+}
+
+fn write_fmu(d: &ModelDescription, library: &Path, out_dir: &Path) -> Result<PathBuf, Box<dyn std::error::Error>> {
+    let path = out_dir.join(format!("{}.fmu", d.model_identifier));
+    let mut zip = zip::ZipWriter::new(std::fs::File::create(&path)?);
+    // A fixed timestamp keeps the archive reproducible.
+    let options = SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .last_modified_time(zip::DateTime::default());
+    zip.start_file("modelDescription.xml", options)?;
+    zip.write_all(d.xml.as_bytes())?;
+    zip.start_file(format!("binaries/linux64/{}.so", d.model_identifier), options.unix_permissions(0o755))?;
+    zip.write_all(&std::fs::read(library)?)?;
+    zip.start_file("documentation/index.html", options)?;
+    zip.write_all(documentation(d).as_bytes())?;
+    zip.finish()?;
+    Ok(path)
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    // Cargo builds the cdylib only when asked for the library itself; do so, in the same profile
+    // directory as this binary (release for `cargo run --release`).
+    let exe = std::env::current_exe()?;
+    let profile_dir = exe.parent().ok_or("no directory of the packager")?;
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let mut build = std::process::Command::new(cargo);
+    build.args(["build", "--lib", "--manifest-path", concat!(env!("CARGO_MANIFEST_DIR"), "/Cargo.toml")]);
+    if profile_dir.ends_with("release") {
+        build.arg("--release");
+    }
+    if !build.status()?.success() {
+        return Err("building the FMU library failed".into());
+    }
+    let library = profile_dir.join("libftc_fmu.so");
+    let out_dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target").join("fmu");
+    std::fs::create_dir_all(&out_dir)?;
+    for d in [ArmController::DESCRIPTION, ArmPlant::DESCRIPTION] {
+        let path = write_fmu(d, &library, &out_dir)?;
+        println!("wrote {}", path.display());
+    }
+    Ok(())
+}

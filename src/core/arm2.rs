@@ -1,0 +1,126 @@
+//! The paper's 2-DOF planar arm (eq. 2, Table 1).
+
+use super::manipulator::{Manipulator, Matrix, Vector};
+
+/// Link masses, lengths, centre-of-mass distances (r_i = lc_i), inertias and gravity.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TwoLinkArm {
+    pub m1: f64,
+    pub m2: f64,
+    pub l1: f64,
+    pub l2: f64,
+    pub r1: f64,
+    pub r2: f64,
+    pub i1: f64,
+    pub i2: f64,
+    pub g: f64,
+}
+
+impl TwoLinkArm {
+    /// Table 1 of the paper.
+    pub const PAPER: TwoLinkArm =
+        TwoLinkArm { m1: 1.5, m2: 1.3, l1: 1.0, l2: 0.8, r1: 0.5, r2: 0.4, i1: 1.0, i2: 0.8, g: 9.81 };
+
+    /// h = m2 l1 r2 sin q2, the factor of every Coriolis/centripetal term.
+    fn h(&self, q: &Vector<2>) -> f64 {
+        self.m2 * self.l1 * self.r2 * q[1].sin()
+    }
+
+    /// Why a parameter set is not a physical arm, if it is not.
+    pub fn check(&self) -> Result<(), String> {
+        let named = [
+            ("m1", self.m1), ("m2", self.m2), ("l1", self.l1), ("l2", self.l2), ("r1", self.r1),
+            ("r2", self.r2), ("I1", self.i1), ("I2", self.i2),
+        ];
+        for (name, value) in named {
+            if !(value > 0.0 && value.is_finite()) {
+                return Err(format!("{name} = {value} must be positive and finite"));
+            }
+        }
+        if !(self.g >= 0.0 && self.g.is_finite()) {
+            return Err(format!("g = {} must be non-negative and finite", self.g));
+        }
+        Ok(())
+    }
+}
+
+impl Manipulator<2> for TwoLinkArm {
+    fn inertia(&self, q: &Vector<2>) -> Matrix<2> {
+        let Self { m1, m2, l1, r1, r2, i1, i2, .. } = *self;
+        let c2 = q[1].cos();
+        let m11 = m1 * r1 * r1 + m2 * (l1 * l1 + r2 * r2 + 2.0 * l1 * r2 * c2) + i1 + i2;
+        // The paper prints m1 r2² here; m2 r2² is the physically consistent term (EQUATIONS.md).
+        let m12 = m2 * r2 * r2 + m2 * l1 * r2 * c2 + i2;
+        let m22 = m2 * r2 * r2 + i2;
+        Matrix::<2>::new(m11, m12, m12, m22)
+    }
+
+    fn coriolis_matrix(&self, q: &Vector<2>, qdot: &Vector<2>) -> Matrix<2> {
+        // C q̇ = [−h (2 q̇1 q̇2 + q̇2²); h q̇1²] (eq. 2), in the Christoffel form.
+        let h = self.h(q);
+        Matrix::<2>::new(-h * qdot[1], -h * (qdot[0] + qdot[1]), h * qdot[0], 0.0)
+    }
+
+    fn gravity(&self, q: &Vector<2>) -> Vector<2> {
+        let Self { m1, m2, l1, r1, r2, g, .. } = *self;
+        let c1 = q[0].cos();
+        let c12 = (q[0] + q[1]).cos();
+        Vector::<2>::new(m1 * g * r1 * c1 + m2 * g * (l1 * c1 + r2 * c12), m2 * g * r2 * c12)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const ARM: TwoLinkArm = TwoLinkArm::PAPER;
+
+    fn sample_states() -> impl Iterator<Item = (Vector<2>, Vector<2>)> {
+        (0..50).map(|k| {
+            let s = k as f64;
+            (
+                Vector::<2>::new((0.37 * s).sin() * 3.0, (0.91 * s + 0.2).cos() * 3.0),
+                Vector::<2>::new((1.3 * s).cos() * 4.0, (0.57 * s).sin() * 5.0),
+            )
+        })
+    }
+
+    #[test]
+    fn inertia_is_symmetric_positive_definite() {
+        for (q, _) in sample_states() {
+            let m = ARM.inertia(&q);
+            assert_eq!(m[(0, 1)], m[(1, 0)]);
+            let eig = m.symmetric_eigenvalues();
+            assert!(eig.min() > 0.0, "M({q:?}) has eigenvalues {eig:?}");
+        }
+    }
+
+    #[test]
+    fn mdot_minus_two_c_is_skew_symmetric() {
+        for (q, qdot) in sample_states() {
+            // Ṁ along the motion, by a central difference of M(q + s q̇) at s = 0.
+            let s = 1e-6;
+            let mdot = (ARM.inertia(&(q + qdot * s)) - ARM.inertia(&(q - qdot * s))) / (2.0 * s);
+            let n = mdot - ARM.coriolis_matrix(&q, &qdot) * 2.0;
+            let asym = n + n.transpose();
+            assert!(asym.abs().max() < 1e-7, "Ṁ − 2C not skew at q={q:?}, q̇={qdot:?}: {n:?}");
+        }
+    }
+
+    #[test]
+    fn coriolis_matches_the_papers_vector_form() {
+        for (q, qd) in sample_states() {
+            let h = ARM.m2 * ARM.l1 * ARM.r2 * q[1].sin();
+            let expected = Vector::<2>::new(-h * (2.0 * qd[0] * qd[1] + qd[1] * qd[1]), h * qd[0] * qd[0]);
+            assert!((ARM.coriolis(&q, &qd) - expected).abs().max() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn check_rejects_non_physical_parameters() {
+        assert!(ARM.check().is_ok());
+        assert!(TwoLinkArm { m2: 0.0, ..ARM }.check().unwrap_err().contains("m2"));
+        assert!(TwoLinkArm { i1: f64::NAN, ..ARM }.check().unwrap_err().contains("I1"));
+        assert!(TwoLinkArm { g: -1.0, ..ARM }.check().is_err());
+    }
+}

@@ -1,0 +1,112 @@
+//! The computed-torque laws: two baselines and the proposed compensator (eq. 16, Appendix A).
+//!
+//! With z1 = x1 − xd and z2 = x̂2 − ẋd (the velocity estimate replaces the unmeasured velocity):
+//!   u0 = M(x1) (ẍd − kv z2 − kp z1) + V(x1, x̂2) x̂2 + G(x1)
+//!   CTC:      u = u0
+//!   CTC-ESO:  u = u0 − M(x1) ζ̂                       (Appendix A)
+//!   proposed: u = u0 − M(x1) [a2 (x1 − x̂1) + ζ̂]       (eq. 16)
+
+use super::eso::{EsoGains, EsoState};
+use super::manipulator::{Manipulator, Vector};
+use super::trajectory::Reference;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ControlLaw {
+    Ctc,
+    CtcEso,
+    Proposed,
+}
+
+/// Gains of the computed-torque law.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrackingGains {
+    pub kp: f64,
+    pub kv: f64,
+}
+
+/// Everything a law needs besides the measurement: the controller's nominal arm model and gains.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Controller<A> {
+    pub arm: A,
+    pub law: ControlLaw,
+    pub tracking: TrackingGains,
+    pub observer: EsoGains,
+}
+
+impl<A> Controller<A> {
+    /// The torque at a sample from the measured position x1, the observer state there, and the
+    /// reference.
+    pub fn torque<const N: usize>(&self, eso: &EsoState<N>, x1: &Vector<N>, reference: &Reference<N>) -> Vector<N>
+    where
+        A: Manipulator<N>,
+    {
+        let z1 = x1 - reference.position;
+        let z2 = eso.velocity - reference.velocity;
+        let m = self.arm.inertia(x1);
+        let v = reference.acceleration - z2 * self.tracking.kv - z1 * self.tracking.kp;
+        let compensation = match self.law {
+            ControlLaw::Ctc => Vector::<N>::zeros(),
+            ControlLaw::CtcEso => eso.unknown_input,
+            ControlLaw::Proposed => (x1 - eso.position) * self.observer.a2 + eso.unknown_input,
+        };
+        m * (v - compensation) + self.arm.coriolis(x1, &eso.velocity) + self.arm.gravity(x1)
+    }
+
+    /// The observer state at the next sample, fed with the measurement and the torque applied.
+    pub fn observe<const N: usize>(&self, eso: &EsoState<N>, x1: &Vector<N>, u: &Vector<N>, h: f64) -> Option<EsoState<N>>
+    where
+        A: Manipulator<N>,
+    {
+        eso.euler_step(&self.arm, &self.observer, x1, u, h)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::core::arm2::TwoLinkArm;
+    use crate::core::trajectory::{PaperTrajectory, Trajectory};
+
+    fn controller(law: ControlLaw) -> Controller<TwoLinkArm> {
+        Controller {
+            arm: TwoLinkArm::PAPER,
+            law,
+            tracking: TrackingGains { kp: 500.0, kv: 200.0 },
+            observer: EsoGains::from_gammas([8.0, 28.0, 7.0], 0.01).unwrap(),
+        }
+    }
+
+    /// The property Theorem 2's proof rests on.
+    #[test]
+    fn proposed_law_makes_the_velocity_estimate_follow_the_tracking_dynamics() {
+        let c = controller(ControlLaw::Proposed);
+        for k in 0..20 {
+            let t = k as f64 * 0.7;
+            let r = PaperTrajectory.at(t);
+            let eso = EsoState {
+                position: Vector::<2>::new(0.1 * t.sin(), -0.2),
+                velocity: Vector::<2>::new(0.3, (t * 0.3).cos()),
+                unknown_input: Vector::<2>::new(2.0, -1.0 + t * 0.1),
+            };
+            let x1 = eso.position + Vector::<2>::new(1e-4, -3e-4) * (t + 1.0);
+            let u = c.torque(&eso, &x1, &r);
+            let d = eso.derivative(&c.arm, &c.observer, &x1, &u).unwrap();
+            let expected = r.acceleration - (eso.velocity - r.velocity) * 200.0 - (x1 - r.position) * 500.0;
+            assert!((d.velocity - expected).abs().max() < 1e-8 * expected.abs().max().max(1.0), "{d:?} vs {expected:?}");
+        }
+    }
+
+    #[test]
+    fn laws_differ_only_by_their_compensation() {
+        let r = PaperTrajectory.at(1.0);
+        let eso = EsoState { position: Vector::<2>::new(0.1, 0.0), velocity: Vector::<2>::zeros(), unknown_input: Vector::<2>::new(1.0, 2.0) };
+        let x1 = Vector::<2>::new(0.1001, 0.0);
+        let m = TwoLinkArm::PAPER.inertia(&x1);
+        let ctc = controller(ControlLaw::Ctc).torque(&eso, &x1, &r);
+        let eso_law = controller(ControlLaw::CtcEso).torque(&eso, &x1, &r);
+        let proposed = controller(ControlLaw::Proposed).torque(&eso, &x1, &r);
+        assert!((ctc - eso_law - m * eso.unknown_input).abs().max() < 1e-9);
+        let innovation = (x1 - eso.position) * 2.8e5;
+        assert!((eso_law - proposed - m * innovation).abs().max() < 1e-6);
+    }
+}

@@ -1,0 +1,152 @@
+//! The extended state observer (eq. 5): from positions alone it estimates the velocity x̂2 and
+//! the lumped unknown input ζ̂ (disturbance and fault), per joint, with y = x1 − x̂1:
+//!
+//!   x̂̇1 = a1 y + x̂2
+//!   x̂̇2 = Σ(x1, x̂2) + M⁻¹(x1) u + a2 y + ζ̂,   Σ(x1, v) = −M⁻¹(x1) [V(x1, v) v + G(x1)]
+//!   ζ̂̇  = a3 y
+
+use super::manipulator::{Manipulator, Matrix, Vector};
+use nalgebra::Matrix3;
+
+/// a1 = γ1/ε, a2 = γ2/ε², a3 = γ3/ε³.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EsoGains {
+    pub a1: f64,
+    pub a2: f64,
+    pub a3: f64,
+}
+
+impl EsoGains {
+    /// The paper's parameterisation; checks that s³ + γ1 s² + γ2 s + γ3 is Hurwitz and 0 < ε < 1.
+    pub fn from_gammas(gamma: [f64; 3], epsilon: f64) -> Result<EsoGains, String> {
+        let [g1, g2, g3] = gamma;
+        if !(epsilon > 0.0 && epsilon < 1.0) {
+            return Err(format!("epsilon = {epsilon} must lie in (0, 1)"));
+        }
+        // Routh–Hurwitz for a monic cubic.
+        if !(g1 > 0.0 && g3 > 0.0 && g1 * g2 > g3) {
+            return Err(format!(
+                "s^3 + {g1} s^2 + {g2} s + {g3} is not Hurwitz: the observer would diverge \
+                 (need gamma1 > 0, gamma3 > 0 and gamma1*gamma2 > gamma3)"
+            ));
+        }
+        Ok(EsoGains { a1: g1 / epsilon, a2: g2 / (epsilon * epsilon), a3: g3 / (epsilon * epsilon * epsilon) })
+    }
+
+    /// The largest step h for which one forward-Euler step of the observer's linear error
+    /// dynamics is stable: |1 + h λ| < 1 for every root λ of s³ + a1 s² + a2 s + a3, i.e.
+    /// h < −2 Re λ / |λ|².
+    pub fn euler_step_limit(&self) -> f64 {
+        let companion = Matrix3::new(-self.a1, 1.0, 0.0, -self.a2, 0.0, 1.0, -self.a3, 0.0, 0.0);
+        companion
+            .complex_eigenvalues()
+            .iter()
+            .map(|l| if l.re < 0.0 { -2.0 * l.re / l.norm_sqr() } else { 0.0 })
+            .fold(f64::INFINITY, f64::min)
+    }
+}
+
+/// x̂1, x̂2, ζ̂.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EsoState<const N: usize> {
+    pub position: Vector<N>,
+    pub velocity: Vector<N>,
+    pub unknown_input: Vector<N>,
+}
+
+impl<const N: usize> EsoState<N> {
+    /// x̂1(0) = q(0), x̂2(0) = 0, ζ̂(0) = 0.
+    pub fn start(q0: &Vector<N>) -> Self {
+        EsoState { position: *q0, velocity: Vector::<N>::zeros(), unknown_input: Vector::<N>::zeros() }
+    }
+
+    pub fn is_finite(&self) -> bool {
+        self.position.iter().chain(self.velocity.iter()).chain(self.unknown_input.iter()).all(|x| x.is_finite())
+    }
+
+    /// The right-hand side of eq. 5 for the measured position x1 and the applied torque u.
+    pub fn derivative<A: Manipulator<N>>(&self, arm: &A, gains: &EsoGains, x1: &Vector<N>, u: &Vector<N>) -> Option<EsoState<N>> {
+        let y = x1 - self.position;
+        let inertia: Matrix<N> = arm.inertia(x1);
+        let cholesky = inertia.cholesky()?;
+        // Σ(x1, x̂2) + M⁻¹ u = M⁻¹ [u − V(x1, x̂2) x̂2 − G(x1)]
+        let rigid = cholesky.solve(&(u - arm.coriolis(x1, &self.velocity) - arm.gravity(x1)));
+        Some(EsoState {
+            position: y * gains.a1 + self.velocity,
+            velocity: rigid + y * gains.a2 + self.unknown_input,
+            unknown_input: y * gains.a3,
+        })
+    }
+
+    /// One forward-Euler step of size h (the paper's digital observer).
+    pub fn euler_step<A: Manipulator<N>>(&self, arm: &A, gains: &EsoGains, x1: &Vector<N>, u: &Vector<N>, h: f64) -> Option<EsoState<N>> {
+        let d = self.derivative(arm, gains, x1, u)?;
+        Some(EsoState {
+            position: self.position + d.position * h,
+            velocity: self.velocity + d.velocity * h,
+            unknown_input: self.unknown_input + d.unknown_input * h,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::core::arm2::TwoLinkArm;
+    use crate::core::plant::{ArmState, Plant};
+    use crate::core::uncertainty::{PaperFault, PaperUncertainty};
+
+    const PAPER: [f64; 3] = [8.0, 28.0, 7.0];
+
+    #[test]
+    fn paper_gains_and_their_checks() {
+        let g = EsoGains::from_gammas(PAPER, 0.01).unwrap();
+        assert!((g.a1 - 800.0).abs() < 1e-9 && (g.a2 - 2.8e5).abs() < 1e-6 && (g.a3 - 7e6).abs() < 1e-3);
+        assert!(EsoGains::from_gammas(PAPER, 1.0).unwrap_err().contains("epsilon"));
+        assert!(EsoGains::from_gammas([1.0, 1.0, 7.0], 0.01).unwrap_err().contains("Hurwitz"));
+        // The paper's 1 ms step is inside the limit, a 5 ms step is not.
+        let limit = g.euler_step_limit();
+        assert!(limit > 1e-3 && limit < 5e-3, "limit {limit}");
+    }
+
+    #[test]
+    fn euler_limit_separates_stable_from_unstable_steps() {
+        let g = EsoGains::from_gammas(PAPER, 0.01).unwrap();
+        let limit = g.euler_step_limit();
+        let arm = TwoLinkArm { g: 0.0, ..TwoLinkArm::PAPER };
+        for (h, stable) in [(0.95 * limit, true), (1.05 * limit, false)] {
+            let mut s = EsoState::start(&Vector::<2>::zeros());
+            s.position[0] = 1e-3;
+            for _ in 0..20_000 {
+                s = s.euler_step(&arm, &g, &Vector::<2>::zeros(), &Vector::<2>::zeros(), h).unwrap();
+            }
+            assert_eq!(s.position.norm() < 1e-3, stable, "h = {h:e}, limit = {limit:e}");
+        }
+    }
+
+    /// On a plant driven by a known smooth torque, the estimates converge to the true velocity and
+    /// lumped input.
+    #[test]
+    fn observer_converges_on_a_known_trajectory() {
+        let plant = Plant { arm: TwoLinkArm::PAPER, uncertainty: PaperUncertainty::new(PaperFault::None), max_substep: 1e-4 };
+        let gains = EsoGains::from_gammas(PAPER, 0.01).unwrap();
+        let h = 1e-3;
+        let mut x = ArmState { q: Vector::<2>::new(0.2, -0.1), qdot: Vector::<2>::zeros() };
+        let mut eso = EsoState::start(&x.q);
+        let mut worst = (0.0f64, 0.0f64);
+        for k in 0..5000 {
+            let t = k as f64 * h;
+            // Gravity compensation plus a slow excitation keeps the arm moving but bounded.
+            let tau = plant.arm.gravity(&x.q) + Vector::<2>::new(3.0 * t.sin(), 1.5 * (0.7 * t).cos()) - x.qdot * 2.0;
+            if t > 2.0 {
+                let zeta = plant.lumped_input(t, &x).unwrap();
+                worst.0 = worst.0.max((eso.velocity - x.qdot).abs().max());
+                worst.1 = worst.1.max((eso.unknown_input - zeta).abs().max());
+            }
+            eso = eso.euler_step(&plant.arm, &gains, &x.q, &tau, h).unwrap();
+            x = plant.advance(t, h, &x, &tau).unwrap();
+        }
+        assert!(worst.0 < 0.02, "velocity estimate error {}", worst.0);
+        assert!(worst.1 < 0.5, "unknown-input estimate error {}", worst.1);
+    }
+}

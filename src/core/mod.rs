@@ -1,0 +1,13 @@
+//! The algorithm core: pure Rust, no FMI, no I/O, no allocation in a step. Everything is generic
+//! over the number of joints `N`; the paper's 2-DOF arm is one [`Manipulator`] implementation.
+
+pub mod arm2;
+pub mod closed_loop;
+pub mod control;
+pub mod eso;
+pub mod manipulator;
+pub mod plant;
+pub mod trajectory;
+pub mod uncertainty;
+
+pub use manipulator::{Manipulator, Matrix, Vector};

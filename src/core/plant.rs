@@ -1,0 +1,159 @@
+//! The simulated arm: q̈ = M(q)⁻¹ [τ − V(q, q̇) q̇ − G(q) − Fr(q̇) − τd(q, t)] + Φ(q, q̇, t)
+//! (eqs. 1–3), integrated with classical RK4 over substeps of a bounded size.
+
+use super::manipulator::{Manipulator, Vector};
+use super::uncertainty::Uncertainty;
+
+/// Positions and velocities of the joints.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ArmState<const N: usize> {
+    pub q: Vector<N>,
+    pub qdot: Vector<N>,
+}
+
+impl<const N: usize> ArmState<N> {
+    pub fn is_finite(&self) -> bool {
+        self.q.iter().chain(self.qdot.iter()).all(|x| x.is_finite())
+    }
+
+    fn plus(&self, h: f64, d: &ArmState<N>) -> ArmState<N> {
+        ArmState { q: self.q + d.q * h, qdot: self.qdot + d.qdot * h }
+    }
+}
+
+/// Why a plant step was refused; the state it started from is untouched.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PlantError {
+    /// M(q) lost positive definiteness at this time (non-physical parameters or a runaway state).
+    SingularInertia { t: f64 },
+    /// The state became NaN or infinite at this time.
+    NonFinite { t: f64 },
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Plant<const N: usize, A, U> {
+    pub arm: A,
+    pub uncertainty: U,
+    /// Largest RK4 substep; a communication step is split into equal substeps no larger than this.
+    pub max_substep: f64,
+}
+
+impl<const N: usize, A: Manipulator<N>, U: Uncertainty<N>> Plant<N, A, U> {
+    /// q̈ under the torque τ (eq. 1 with eqs. 2–3).
+    pub fn acceleration(&self, t: f64, x: &ArmState<N>, tau: &Vector<N>) -> Option<Vector<N>> {
+        let u = &self.uncertainty;
+        let rhs = tau
+            - self.arm.coriolis(&x.q, &x.qdot)
+            - self.arm.gravity(&x.q)
+            - u.friction(&x.qdot)
+            - u.disturbance(&x.q, t);
+        Some(self.arm.solve_inertia(&x.q, &rhs)? + u.fault(&x.q, &x.qdot, t))
+    }
+
+    /// The lumped unknown input ζ = D + Φ, D = −M⁻¹(q) [Fr + τd]: what the observer estimates.
+    pub fn lumped_input(&self, t: f64, x: &ArmState<N>) -> Option<Vector<N>> {
+        let u = &self.uncertainty;
+        let d = -self.arm.solve_inertia(&x.q, &(u.friction(&x.qdot) + u.disturbance(&x.q, t)))?;
+        Some(d + u.fault(&x.q, &x.qdot, t))
+    }
+
+    fn derivative(&self, t: f64, x: &ArmState<N>, tau: &Vector<N>) -> Result<ArmState<N>, PlantError> {
+        let qddot = self.acceleration(t, x, tau).ok_or(PlantError::SingularInertia { t })?;
+        Ok(ArmState { q: x.qdot, qdot: qddot })
+    }
+
+    fn rk4(&self, t: f64, h: f64, x: &ArmState<N>, tau: &Vector<N>) -> Result<ArmState<N>, PlantError> {
+        let k1 = self.derivative(t, x, tau)?;
+        let k2 = self.derivative(t + h / 2.0, &x.plus(h / 2.0, &k1), tau)?;
+        let k3 = self.derivative(t + h / 2.0, &x.plus(h / 2.0, &k2), tau)?;
+        let k4 = self.derivative(t + h, &x.plus(h, &k3), tau)?;
+        Ok(ArmState {
+            q: x.q + (k1.q + (k2.q + k3.q) * 2.0 + k4.q) * (h / 6.0),
+            qdot: x.qdot + (k1.qdot + (k2.qdot + k3.qdot) * 2.0 + k4.qdot) * (h / 6.0),
+        })
+    }
+
+    /// The state at t + h, with τ held over [t, t + h]. Fault onsets inside the interval become
+    /// substep boundaries, so that RK4 never straddles the kink of κ.
+    pub fn advance(&self, t: f64, h: f64, x: &ArmState<N>, tau: &Vector<N>) -> Result<ArmState<N>, PlantError> {
+        let end = t + h;
+        let mut state = *x;
+        let mut from = t;
+        while from < end {
+            let to = self
+                .uncertainty
+                .breakpoints()
+                .iter()
+                .copied()
+                .filter(|&b| b > from && b < end)
+                .fold(end, f64::min);
+            let substeps = ((to - from) / self.max_substep).ceil().max(1.0);
+            let dt = (to - from) / substeps;
+            for k in 0..substeps as usize {
+                state = self.rk4(from + dt * k as f64, dt, &state, tau)?;
+            }
+            if !state.is_finite() {
+                return Err(PlantError::NonFinite { t: to });
+            }
+            from = to;
+        }
+        Ok(state)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::core::arm2::TwoLinkArm;
+    use crate::core::uncertainty::{PaperFault, PaperUncertainty};
+
+    fn energy(arm: &TwoLinkArm, x: &ArmState<2>) -> f64 {
+        let kinetic = 0.5 * x.qdot.dot(&(arm.inertia(&x.q) * x.qdot));
+        let (c1, c12) = (x.q[0].sin(), (x.q[0] + x.q[1]).sin());
+        // G = ∂P/∂q with P the potential energy of the two centres of mass.
+        let potential = arm.g * (arm.m1 * arm.r1 * c1 + arm.m2 * (arm.l1 * c1 + arm.r2 * c12));
+        kinetic + potential
+    }
+
+    #[test]
+    fn frictionless_unforced_arm_conserves_energy() {
+        let uncertainty = PaperUncertainty {
+            friction: false,
+            disturbance: false,
+            ..PaperUncertainty::new(PaperFault::None)
+        };
+        let plant = Plant { arm: TwoLinkArm::PAPER, uncertainty, max_substep: 1e-4 };
+        let mut x = ArmState { q: Vector::<2>::new(0.4, -0.7), qdot: Vector::<2>::new(1.5, -2.0) };
+        let e0 = energy(&plant.arm, &x);
+        for k in 0..10_000 {
+            x = plant.advance(k as f64 * 1e-3, 1e-3, &x, &Vector::<2>::zeros()).unwrap();
+        }
+        let drift = (energy(&plant.arm, &x) - e0).abs() / e0.abs();
+        assert!(drift < 1e-9, "relative energy drift {drift:e} over 10 s");
+    }
+
+    #[test]
+    fn one_step_equals_many_short_steps() {
+        let plant = Plant { arm: TwoLinkArm::PAPER, uncertainty: PaperUncertainty::new(PaperFault::ABRUPT), max_substep: 1e-4 };
+        let x0 = ArmState { q: Vector::<2>::new(0.1, 0.2), qdot: Vector::<2>::new(0.0, 0.5) };
+        let tau = Vector::<2>::new(30.0, 5.0);
+        // Crosses the fault onset at 10 s.
+        let once = plant.advance(9.995, 0.01, &x0, &tau).unwrap();
+        let mut many = x0;
+        for k in 0..10 {
+            many = plant.advance(9.995 + k as f64 * 1e-3, 1e-3, &many, &tau).unwrap();
+        }
+        assert!((once.q - many.q).abs().max() < 1e-12, "{:?} vs {:?}", once.q, many.q);
+    }
+
+    #[test]
+    fn lumped_input_is_the_acceleration_the_rigid_model_misses() {
+        let plant = Plant { arm: TwoLinkArm::PAPER, uncertainty: PaperUncertainty::new(PaperFault::INCIPIENT), max_substep: 1e-4 };
+        let x = ArmState { q: Vector::<2>::new(0.3, -0.4), qdot: Vector::<2>::new(0.7, 0.1) };
+        let (t, tau) = (25.0, Vector::<2>::new(12.0, -3.0));
+        let arm = &plant.arm;
+        let rigid = arm.solve_inertia(&x.q, &(tau - arm.coriolis(&x.q, &x.qdot) - arm.gravity(&x.q))).unwrap();
+        let zeta = plant.lumped_input(t, &x).unwrap();
+        assert!((plant.acceleration(t, &x, &tau).unwrap() - rigid - zeta).abs().max() < 1e-12);
+    }
+}

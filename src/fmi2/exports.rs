@@ -1,0 +1,525 @@
+//! The exported FMI 2.0 co-simulation functions. Each is a thin shell around [`call`]: catch
+//! panics, check the instance pointer and the calling-sequence table, check the arguments,
+//! dispatch to the instance, and turn the result into a status, a log message and a state.
+
+use super::instance::{Failure, Instance, Outcome, Slave};
+use super::logger::{Category, Logger};
+use super::state::{Function, State};
+use crate::models::controller::ArmController;
+use crate::models::plant::ArmPlant;
+use crate::models::Model;
+use fmi_sys::fmi2::*;
+use std::any::Any;
+use std::ffi::{c_char, CStr};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::ptr;
+
+/// What an `fmi2Component` points to.
+type Component = Box<dyn Slave>;
+
+/// What an `fmi2FMUstate` points to.
+struct SavedState {
+    guid: &'static str,
+    simulation: Box<dyn Any + Send>,
+}
+
+fn panic_text(payload: &(dyn Any + Send)) -> &str {
+    payload
+        .downcast_ref::<&str>()
+        .copied()
+        .or_else(|| payload.downcast_ref::<String>().map(String::as_str))
+        .unwrap_or("unknown panic")
+}
+
+/// Runs one FMI call on an instance: the single place where the state machine, logging and
+/// panic containment live.
+///
+/// # Safety
+/// `c` is NULL or a pointer returned by `fmi2Instantiate` and not yet freed.
+unsafe fn call(c: fmi2Component, function: Function, describe: impl FnOnce() -> String, body: impl FnOnce(&mut dyn Slave) -> Outcome) -> fmi2Status {
+    if c.is_null() {
+        // No instance, so no logger to tell: the status is all the host gets.
+        return fmi2Status_fmi2Error;
+    }
+    let component = &mut *(c as *mut Component);
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        let state = component.state();
+        if component.logger().enabled(Category::Calls) {
+            component.logger().log(fmi2Status_fmi2OK, Category::Calls, &format!("{} {} in state {}", function.name(), describe(), state.name()));
+        }
+        if !function.allowed_in(state) {
+            return Err(Failure::error(format!("illegal call in state {}", state.name())));
+        }
+        body(&mut **component)
+    }));
+    match outcome {
+        Ok(Ok(status)) => status,
+        Ok(Err(failure)) => {
+            let category = Category::of_status(failure.status);
+            component.logger().log(failure.status, category, &format!("{}: {}", function.name(), failure.message));
+            match failure.status {
+                s if s == fmi2Status_fmi2Discard && function == Function::DoStep => component.set_state(State::StepFailed),
+                s if s == fmi2Status_fmi2Error => component.set_state(State::Error),
+                s if s == fmi2Status_fmi2Fatal => component.set_state(State::Fatal),
+                _ => {}
+            }
+            failure.status
+        }
+        Err(payload) => {
+            component.set_state(State::Fatal);
+            let text = format!("{}: internal error, the instance is unusable: {}", function.name(), panic_text(&*payload));
+            // The logger is the host's code; if it panics too, only the status is left.
+            let _ = catch_unwind(AssertUnwindSafe(|| component.logger().log(fmi2Status_fmi2Fatal, Category::StatusFatal, &text)));
+            fmi2Status_fmi2Fatal
+        }
+    }
+}
+
+/// A slice from a C array, refusing NULL when it must hold elements.
+unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Failure> {
+    if n == 0 {
+        Ok(&[])
+    } else if p.is_null() {
+        Err(Failure::error(format!("{what} is NULL but {n} elements were announced")))
+    } else {
+        Ok(std::slice::from_raw_parts(p, n))
+    }
+}
+
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Failure> {
+    if n == 0 {
+        Ok(&mut [])
+    } else if p.is_null() {
+        Err(Failure::error(format!("{what} is NULL but {n} elements were announced")))
+    } else {
+        Ok(std::slice::from_raw_parts_mut(p, n))
+    }
+}
+
+fn not_supported(what: &str) -> Outcome {
+    Err(Failure::error(what.to_string()))
+}
+
+// ---------------------------------------------------------------------------------------------
+// Inquiry, instantiation, logging
+
+#[no_mangle]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+/// The models this library serves, by GUID.
+fn instantiate_model(guid: &str, logger: Logger) -> Option<Component> {
+    match guid {
+        g if g == ArmController::DESCRIPTION.guid => Some(Box::new(Instance::<ArmController>::new(logger))),
+        g if g == ArmPlant::DESCRIPTION.guid => Some(Box::new(Instance::<ArmPlant>::new(logger))),
+        _ => None,
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    fmu_guid: fmi2String,
+    _fmu_resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    let created = catch_unwind(AssertUnwindSafe(|| {
+        // Without callbacks or a logger there is nobody to tell why.
+        let functions = functions.as_ref()?;
+        functions.logger?;
+        let name = if instance_name.is_null() { c"" } else { CStr::from_ptr(instance_name) };
+        let logger = Logger::new(functions.logger, functions.componentEnvironment, name, logging_on != 0);
+        let refuse = |why: String| {
+            logger.error(&format!("fmi2Instantiate: {why}"));
+            None
+        };
+        if name.is_empty() {
+            return refuse("the instance name is NULL or empty".into());
+        }
+        if fmu_type != fmi2Type_fmi2CoSimulation {
+            return refuse(format!("fmuType {fmu_type} is not fmi2CoSimulation: these FMUs provide co-simulation only"));
+        }
+        if fmu_guid.is_null() {
+            return refuse("the GUID is NULL".into());
+        }
+        let guid = CStr::from_ptr(fmu_guid).to_string_lossy();
+        match instantiate_model(&guid, logger.clone()) {
+            Some(component) => Some(Box::into_raw(Box::new(component)) as fmi2Component),
+            None => refuse(format!(
+                "GUID {guid} is neither ArmController's {} nor ArmPlant's {}: the modelDescription.xml does not belong to this binary",
+                ArmController::DESCRIPTION.guid,
+                ArmPlant::DESCRIPTION.guid
+            )),
+        }
+    }));
+    created.ok().flatten().unwrap_or(ptr::null_mut())
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    let status = call(c, Function::FreeInstance, String::new, |_| Ok(fmi2Status_fmi2OK));
+    if status == fmi2Status_fmi2OK {
+        // The host's logger and environment may be gone now: dropping logs nothing.
+        let _ = catch_unwind(|| drop(Box::from_raw(c as *mut Component)));
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, logging_on: fmi2Boolean, n: usize, categories: *const fmi2String) -> fmi2Status {
+    call(c, Function::SetDebugLogging, || format!("(loggingOn={logging_on}, nCategories={n})"), |s| {
+        let names = slice(categories, n, "categories[]")?;
+        let mut texts = Vec::with_capacity(n);
+        for &p in names {
+            if p.is_null() {
+                return Err(Failure::error("a category name is NULL"));
+            }
+            texts.push(CStr::from_ptr(p).to_string_lossy().into_owned());
+        }
+        s.logger_mut().set_debug_logging(logging_on != 0, texts.iter().map(String::as_str)).map_err(Failure::error)?;
+        Ok(fmi2Status_fmi2OK)
+    })
+}
+
+// ---------------------------------------------------------------------------------------------
+// Life cycle
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    _tolerance_defined: fmi2Boolean,
+    _tolerance: fmi2Real,
+    start_time: fmi2Real,
+    stop_time_defined: fmi2Boolean,
+    stop_time: fmi2Real,
+) -> fmi2Status {
+    call(c, Function::SetupExperiment, || format!("(startTime={start_time}, stopTimeDefined={stop_time_defined}, stopTime={stop_time})"), |s| {
+        s.setup_experiment(start_time, (stop_time_defined != 0).then_some(stop_time))
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    call(c, Function::EnterInitializationMode, String::new, |s| s.enter_initialization_mode())
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    call(c, Function::ExitInitializationMode, String::new, |s| s.exit_initialization_mode())
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    call(c, Function::Terminate, String::new, |s| s.terminate())
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    call(c, Function::Reset, String::new, |s| s.reset())
+}
+
+// ---------------------------------------------------------------------------------------------
+// Getting and setting values
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Real) -> fmi2Status {
+    call(c, Function::GetReal, || format!("(nvr={n})"), |s| s.get_real(slice(vr, n, "vr[]")?, slice_mut(value, n, "value[]")?))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Integer) -> fmi2Status {
+    call(c, Function::GetInteger, || format!("(nvr={n})"), |s| s.get_integer(slice(vr, n, "vr[]")?, slice_mut(value, n, "value[]")?))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Boolean) -> fmi2Status {
+    call(c, Function::GetBoolean, || format!("(nvr={n})"), |s| s.get_boolean(slice(vr, n, "vr[]")?, slice_mut(value, n, "value[]")?))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2String) -> fmi2Status {
+    call(c, Function::GetString, || format!("(nvr={n})"), |_| {
+        let vr = slice(vr, n, "vr[]")?;
+        slice_mut(value, n, "value[]")?;
+        match vr.first() {
+            None => Ok(fmi2Status_fmi2OK),
+            Some(r) => Err(Failure::error(format!("unknown value reference {r}: these models have no String variables"))),
+        }
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2Real) -> fmi2Status {
+    call(c, Function::SetReal, || format!("(nvr={n})"), |s| s.set_real(slice(vr, n, "vr[]")?, slice(value, n, "value[]")?))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2Integer) -> fmi2Status {
+    call(c, Function::SetInteger, || format!("(nvr={n})"), |s| s.set_integer(slice(vr, n, "vr[]")?, slice(value, n, "value[]")?))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2Boolean) -> fmi2Status {
+    call(c, Function::SetBoolean, || format!("(nvr={n})"), |s| s.set_boolean(slice(vr, n, "vr[]")?, slice(value, n, "value[]")?))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2String) -> fmi2Status {
+    call(c, Function::SetString, || format!("(nvr={n})"), |_| {
+        let vr = slice(vr, n, "vr[]")?;
+        slice(value, n, "value[]")?;
+        match vr.first() {
+            None => Ok(fmi2Status_fmi2OK),
+            Some(r) => Err(Failure::error(format!("unknown value reference {r}: these models have no String variables"))),
+        }
+    })
+}
+
+// ---------------------------------------------------------------------------------------------
+// FMU state
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    call(c, Function::GetFMUstate, String::new, |s| {
+        let slot = state.as_mut().ok_or_else(|| Failure::error("FMUstate is NULL"))?;
+        let saved = SavedState { guid: s.guid(), simulation: s.snapshot() };
+        // A non-NULL *FMUstate is a state to overwrite (the standard's reuse rule).
+        match (*slot as *mut SavedState).as_mut() {
+            Some(existing) if existing.guid == saved.guid => *existing = saved,
+            Some(_) => return Err(Failure::error("*FMUstate holds a state of another model; pass NULL to get a new one")),
+            None => *slot = Box::into_raw(Box::new(saved)) as fmi2FMUstate,
+        }
+        Ok(fmi2Status_fmi2OK)
+    })
+}
+
+unsafe fn saved<'a>(s: &dyn Slave, state: fmi2FMUstate) -> Result<&'a SavedState, Failure> {
+    let saved = (state as *const SavedState).as_ref().ok_or_else(|| Failure::error("FMUstate is NULL"))?;
+    if saved.guid != s.guid() {
+        return Err(Failure::error(format!("the FMU state belongs to the model with GUID {}, not this one", saved.guid)));
+    }
+    Ok(saved)
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    call(c, Function::SetFMUstate, String::new, |s| {
+        let saved = saved(s, state)?;
+        s.restore(&*saved.simulation)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    call(c, Function::FreeFMUstate, String::new, |s| {
+        let slot = state.as_mut().ok_or_else(|| Failure::error("FMUstate is NULL"))?;
+        if slot.is_null() {
+            return Ok(fmi2Status_fmi2OK);
+        }
+        saved(s, *slot)?;
+        drop(Box::from_raw(*slot as *mut SavedState));
+        *slot = ptr::null_mut();
+        Ok(fmi2Status_fmi2OK)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+    call(c, Function::SerializedFMUstateSize, String::new, |s| {
+        let size = size.as_mut().ok_or_else(|| Failure::error("size is NULL"))?;
+        *size = s.serialize(&*saved(s, state)?.simulation)?.len();
+        Ok(fmi2Status_fmi2OK)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> fmi2Status {
+    call(c, Function::SerializeFMUstate, || format!("(size={size})"), |s| {
+        let encoded = s.serialize(&*saved(s, state)?.simulation)?;
+        if size < encoded.len() {
+            return Err(Failure::error(format!("the buffer holds {size} bytes, the state needs {} (ask fmi2SerializedFMUstateSize)", encoded.len())));
+        }
+        let out = slice_mut(bytes as *mut u8, encoded.len(), "serializedState[]")?;
+        out.copy_from_slice(&encoded);
+        Ok(fmi2Status_fmi2OK)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
+    call(c, Function::DeSerializeFMUstate, || format!("(size={size})"), |s| {
+        let slot = state.as_mut().ok_or_else(|| Failure::error("FMUstate is NULL"))?;
+        let input = slice(bytes as *const u8, size, "serializedState[]")?;
+        let saved = SavedState { guid: s.guid(), simulation: s.deserialize(input)? };
+        match (*slot as *mut SavedState).as_mut() {
+            Some(existing) if existing.guid == saved.guid => *existing = saved,
+            Some(_) => return Err(Failure::error("*FMUstate holds a state of another model; pass NULL to get a new one")),
+            None => *slot = Box::into_raw(Box::new(saved)) as fmi2FMUstate,
+        }
+        Ok(fmi2Status_fmi2OK)
+    })
+}
+
+// ---------------------------------------------------------------------------------------------
+// Functions these FMUs do not provide (their capability flags say so)
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    _unknown: *const fmi2ValueReference,
+    _n_unknown: usize,
+    _known: *const fmi2ValueReference,
+    _n_known: usize,
+    _dv_known: *const fmi2Real,
+    _dv_unknown: *mut fmi2Real,
+) -> fmi2Status {
+    call(c, Function::GetDirectionalDerivative, String::new, |_| {
+        not_supported("directional derivatives are not provided (providesDirectionalDerivative=\"false\")")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _n: usize,
+    _order: *const fmi2Integer,
+    _value: *const fmi2Real,
+) -> fmi2Status {
+    call(c, Function::SetRealInputDerivatives, String::new, |_| {
+        not_supported("inputs are held constant over a step and cannot be interpolated (canInterpolateInputs=\"false\")")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _n: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
+    call(c, Function::GetRealOutputDerivatives, String::new, |_| {
+        not_supported("output derivatives are not provided (maxOutputDerivativeOrder=\"0\")")
+    })
+}
+
+// ---------------------------------------------------------------------------------------------
+// Stepping and its status
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DoStep(c: fmi2Component, t: fmi2Real, h: fmi2Real, _no_set_state_prior: fmi2Boolean) -> fmi2Status {
+    call(c, Function::DoStep, || format!("(currentCommunicationPoint={t}, communicationStepSize={h})"), |s| s.do_step(t, h))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+    // fmi2DoStep never returns fmi2Pending, so no step is ever in progress to cancel; the state
+    // table refuses every call.
+    call(c, Function::CancelStep, String::new, |_| not_supported("steps complete synchronously; there is nothing to cancel"))
+}
+
+fn status_kind_name(kind: fmi2StatusKind) -> String {
+    match kind {
+        k if k == fmi2StatusKind_fmi2DoStepStatus => "fmi2DoStepStatus".into(),
+        k if k == fmi2StatusKind_fmi2PendingStatus => "fmi2PendingStatus".into(),
+        k if k == fmi2StatusKind_fmi2LastSuccessfulTime => "fmi2LastSuccessfulTime".into(),
+        k if k == fmi2StatusKind_fmi2Terminated => "fmi2Terminated".into(),
+        k => format!("unknown status kind {k}"),
+    }
+}
+
+/// The status kinds that do not apply to a getter answer fmi2Discard, as the standard says.
+fn status_does_not_apply(kind: fmi2StatusKind, getter: &str) -> Outcome {
+    Err(Failure::discard(format!("{} cannot be queried with {getter}", status_kind_name(kind))))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, kind: fmi2StatusKind, _value: *mut fmi2Status) -> fmi2Status {
+    call(c, Function::GetStatus, || format!("({})", status_kind_name(kind)), |_| {
+        // fmi2DoStepStatus and fmi2PendingStatus only exist for asynchronous steps.
+        status_does_not_apply(kind, "fmi2GetStatus: steps complete synchronously, so")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+    call(c, Function::GetRealStatus, || format!("({})", status_kind_name(kind)), |s| {
+        if kind != fmi2StatusKind_fmi2LastSuccessfulTime {
+            return status_does_not_apply(kind, "fmi2GetRealStatus");
+        }
+        *value.as_mut().ok_or_else(|| Failure::error("value is NULL"))? = s.time();
+        Ok(fmi2Status_fmi2OK)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, kind: fmi2StatusKind, _value: *mut fmi2Integer) -> fmi2Status {
+    call(c, Function::GetIntegerStatus, || format!("({})", status_kind_name(kind)), |_| status_does_not_apply(kind, "fmi2GetIntegerStatus"))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+    call(c, Function::GetBooleanStatus, || format!("({})", status_kind_name(kind)), |_| {
+        if kind != fmi2StatusKind_fmi2Terminated {
+            return status_does_not_apply(kind, "fmi2GetBooleanStatus");
+        }
+        // The models never ask the master to end the simulation.
+        *value.as_mut().ok_or_else(|| Failure::error("value is NULL"))? = 0;
+        Ok(fmi2Status_fmi2OK)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, kind: fmi2StatusKind, _value: *mut fmi2String) -> fmi2Status {
+    call(c, Function::GetStringStatus, || format!("({})", status_kind_name(kind)), |_| status_does_not_apply(kind, "fmi2GetStringStatus"))
+}
+
+// The signatures above are those of the standard's headers, checked by the compiler.
+const _: () = {
+    let _: fmi2GetTypesPlatformTYPE = Some(fmi2GetTypesPlatform);
+    let _: fmi2GetVersionTYPE = Some(fmi2GetVersion);
+    let _: fmi2SetDebugLoggingTYPE = Some(fmi2SetDebugLogging);
+    let _: fmi2InstantiateTYPE = Some(fmi2Instantiate);
+    let _: fmi2FreeInstanceTYPE = Some(fmi2FreeInstance);
+    let _: fmi2SetupExperimentTYPE = Some(fmi2SetupExperiment);
+    let _: fmi2EnterInitializationModeTYPE = Some(fmi2EnterInitializationMode);
+    let _: fmi2ExitInitializationModeTYPE = Some(fmi2ExitInitializationMode);
+    let _: fmi2TerminateTYPE = Some(fmi2Terminate);
+    let _: fmi2ResetTYPE = Some(fmi2Reset);
+    let _: fmi2GetRealTYPE = Some(fmi2GetReal);
+    let _: fmi2GetIntegerTYPE = Some(fmi2GetInteger);
+    let _: fmi2GetBooleanTYPE = Some(fmi2GetBoolean);
+    let _: fmi2GetStringTYPE = Some(fmi2GetString);
+    let _: fmi2SetRealTYPE = Some(fmi2SetReal);
+    let _: fmi2SetIntegerTYPE = Some(fmi2SetInteger);
+    let _: fmi2SetBooleanTYPE = Some(fmi2SetBoolean);
+    let _: fmi2SetStringTYPE = Some(fmi2SetString);
+    let _: fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
+    let _: fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
+    let _: fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
+    let _: fmi2SerializedFMUstateSizeTYPE = Some(fmi2SerializedFMUstateSize);
+    let _: fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
+    let _: fmi2DeSerializeFMUstateTYPE = Some(fmi2DeSerializeFMUstate);
+    let _: fmi2GetDirectionalDerivativeTYPE = Some(fmi2GetDirectionalDerivative);
+    let _: fmi2SetRealInputDerivativesTYPE = Some(fmi2SetRealInputDerivatives);
+    let _: fmi2GetRealOutputDerivativesTYPE = Some(fmi2GetRealOutputDerivatives);
+    let _: fmi2DoStepTYPE = Some(fmi2DoStep);
+    let _: fmi2CancelStepTYPE = Some(fmi2CancelStep);
+    let _: fmi2GetStatusTYPE = Some(fmi2GetStatus);
+    let _: fmi2GetRealStatusTYPE = Some(fmi2GetRealStatus);
+    let _: fmi2GetIntegerStatusTYPE = Some(fmi2GetIntegerStatus);
+    let _: fmi2GetBooleanStatusTYPE = Some(fmi2GetBooleanStatus);
+    let _: fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);
+};

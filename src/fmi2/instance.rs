@@ -1,0 +1,316 @@
+//! One FMU instance: the generic glue between the C ABI and a [`Model`]. Values are checked
+//! here against the variable table; the model sees only values it accepted.
+
+use super::logger::Logger;
+use super::state::State;
+use crate::models::description::{Causality, Kind, ValueStore, Variability, Variable};
+use crate::models::{Model, StepRefusal};
+use fmi_sys::fmi2::{fmi2Status, fmi2Status_fmi2Discard, fmi2Status_fmi2Error, fmi2Status_fmi2OK};
+use std::any::Any;
+
+/// A call that did not succeed: the status to return and what to tell the user.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Failure {
+    pub status: fmi2Status,
+    pub message: String,
+}
+
+impl Failure {
+    pub fn error(message: impl Into<String>) -> Failure {
+        Failure { status: fmi2Status_fmi2Error, message: message.into() }
+    }
+    pub fn discard(message: impl Into<String>) -> Failure {
+        Failure { status: fmi2Status_fmi2Discard, message: message.into() }
+    }
+}
+
+pub type Outcome = Result<fmi2Status, Failure>;
+const OK: Outcome = Ok(fmi2Status_fmi2OK);
+
+/// Relative tolerance for comparing communication points, for the rounding of t + h.
+const TIME_TOLERANCE: f64 = 1e-9;
+
+fn same_time(a: f64, b: f64) -> bool {
+    (a - b).abs() <= TIME_TOLERANCE * a.abs().max(b.abs()).max(1.0)
+}
+
+/// Everything an FMU state snapshot holds: all but the logger.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Simulation<M: Model> {
+    pub state: State,
+    pub store: M::Store,
+    pub model: M,
+    pub time: f64,
+    pub stop_time: Option<f64>,
+    /// Outputs are recomputed on the next get after an input, parameter or step changed them.
+    pub outputs_stale: bool,
+}
+
+impl<M: Model> Simulation<M> {
+    fn instantiated() -> Self {
+        let store = M::Store::default();
+        Simulation { state: State::Instantiated, model: M::initial(&store, 0.0), store, time: 0.0, stop_time: None, outputs_stale: true }
+    }
+}
+
+pub struct Instance<M: Model> {
+    pub logger: Logger,
+    pub sim: Simulation<M>,
+}
+
+/// The type-erased face of an instance that the exported functions call.
+pub trait Slave: Send {
+    fn logger(&self) -> &Logger;
+    fn logger_mut(&mut self) -> &mut Logger;
+    fn state(&self) -> State;
+    fn set_state(&mut self, state: State);
+    fn guid(&self) -> &'static str;
+    fn time(&self) -> f64;
+    fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Outcome;
+    fn enter_initialization_mode(&mut self) -> Outcome;
+    fn exit_initialization_mode(&mut self) -> Outcome;
+    fn terminate(&mut self) -> Outcome;
+    fn reset(&mut self) -> Outcome;
+    fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Outcome;
+    fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Outcome;
+    fn get_boolean(&mut self, vr: &[u32], out: &mut [i32]) -> Outcome;
+    fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Outcome;
+    fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Outcome;
+    fn set_boolean(&mut self, vr: &[u32], values: &[i32]) -> Outcome;
+    fn do_step(&mut self, current_communication_point: f64, step: f64) -> Outcome;
+    fn snapshot(&self) -> Box<dyn Any + Send>;
+    fn restore(&mut self, snapshot: &(dyn Any + Send)) -> Outcome;
+    fn serialize(&self, snapshot: &(dyn Any + Send)) -> Result<Vec<u8>, Failure>;
+    fn deserialize(&self, bytes: &[u8]) -> Result<Box<dyn Any + Send>, Failure>;
+}
+
+impl<M: Model> Instance<M> {
+    pub fn new(logger: Logger) -> Self {
+        Instance { logger, sim: Simulation::instantiated() }
+    }
+
+    fn lookup(vr: u32) -> Result<&'static Variable, Failure> {
+        (M::DESCRIPTION.variable)(vr).ok_or_else(|| {
+            Failure::error(format!("unknown value reference {vr} (the model {} has no such variable)", M::DESCRIPTION.model_identifier))
+        })
+    }
+
+    fn lookup_kind(vr: u32, kinds: &[Kind], getter: &str) -> Result<&'static Variable, Failure> {
+        let v = Self::lookup(vr)?;
+        if !kinds.contains(&v.kind) {
+            let right = match v.kind {
+                Kind::Real => "Real",
+                Kind::Integer | Kind::Enumeration => "Integer",
+                Kind::Boolean => "Boolean",
+            };
+            return Err(Failure::error(format!(
+                "value reference {vr} ({}) is of type {:?}, not {getter}: use fmi2{}{right}",
+                v.name,
+                v.kind,
+                if getter.starts_with("get") { "Get" } else { "Set" }
+            )));
+        }
+        Ok(v)
+    }
+
+    fn refresh_outputs(&mut self) {
+        let sim = &mut self.sim;
+        if sim.outputs_stale {
+            sim.model.update_outputs(&mut sim.store, sim.time);
+            sim.outputs_stale = false;
+        }
+    }
+
+    fn get<T: Copy>(&mut self, vr: &[u32], out: &mut [T], kinds: &[Kind], read: impl Fn(&M::Store, usize) -> T) -> Outcome {
+        for &r in vr {
+            Self::lookup_kind(r, kinds, "get")?;
+        }
+        self.refresh_outputs();
+        for (o, &r) in out.iter_mut().zip(vr) {
+            *o = read(&self.sim.store, Self::lookup(r)?.slot);
+        }
+        OK
+    }
+
+    /// Checks that `v` may be set now to `value` (given as f64 for the range check).
+    fn check_settable(&self, v: &Variable, value: f64) -> Result<(), Failure> {
+        let who = format!("{} (value reference {})", v.name, v.value_reference);
+        match v.causality {
+            Causality::Output | Causality::CalculatedParameter => {
+                return Err(Failure::error(format!("cannot set {who}: it is computed by the FMU ({:?})", v.causality)))
+            }
+            Causality::Parameter
+                if v.variability == Variability::Fixed
+                    && !matches!(self.sim.state, State::Instantiated | State::InitializationMode) =>
+            {
+                return Err(Failure::error(format!(
+                    "cannot set {who}: a fixed parameter cannot change after initialisation (reset the instance to change it)"
+                )))
+            }
+            _ => {}
+        }
+        if !value.is_finite() {
+            return Err(Failure::error(format!("{who} = {value} is not a finite number")));
+        }
+        if value < v.min || value > v.max {
+            return Err(Failure::error(format!("{who} = {value} lies outside its declared range [{}, {}]", v.min, v.max)));
+        }
+        if !v.items.is_empty() && !v.items.contains(&(value as i32)) {
+            return Err(Failure::error(format!("{who} = {value} is not one of its enumeration values {:?}", v.items)));
+        }
+        Ok(())
+    }
+
+    /// Sets all values on a copy of the store, lets the model check the result, and commits it
+    /// only if everything was accepted: a rejected call stores nothing.
+    fn set<T: Copy>(&mut self, vr: &[u32], values: &[T], kinds: &[Kind], as_f64: impl Fn(T) -> f64, write: impl Fn(&mut M::Store, usize, T)) -> Outcome {
+        let mut tentative = self.sim.store.clone();
+        let mut retune = false;
+        for (&r, &value) in vr.iter().zip(values) {
+            let v = Self::lookup_kind(r, kinds, "set")?;
+            self.check_settable(v, as_f64(value))?;
+            write(&mut tentative, v.slot, value);
+            retune |= v.causality == Causality::Parameter;
+        }
+        M::check(&tentative).map_err(|why| Failure::error(format!("rejected: {why}")))?;
+        let sim = &mut self.sim;
+        sim.store = tentative;
+        sim.outputs_stale = true;
+        match sim.state {
+            // Until initialisation ends, the initial state follows the values as they are set.
+            State::InitializationMode => sim.model = M::initial(&sim.store, sim.time),
+            State::StepComplete if retune => sim.model.retune(&sim.store),
+            _ => {}
+        }
+        OK
+    }
+}
+
+impl<M: Model> Slave for Instance<M> {
+    fn logger(&self) -> &Logger {
+        &self.logger
+    }
+    fn logger_mut(&mut self) -> &mut Logger {
+        &mut self.logger
+    }
+    fn state(&self) -> State {
+        self.sim.state
+    }
+    fn set_state(&mut self, state: State) {
+        self.sim.state = state;
+    }
+    fn guid(&self) -> &'static str {
+        M::DESCRIPTION.guid
+    }
+    fn time(&self) -> f64 {
+        self.sim.time
+    }
+
+    fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Outcome {
+        if !start_time.is_finite() {
+            return Err(Failure::error(format!("startTime = {start_time} is not finite")));
+        }
+        if let Some(stop) = stop_time {
+            if !(stop.is_finite() && stop >= start_time) {
+                return Err(Failure::error(format!("stopTime = {stop} must be finite and not before startTime = {start_time}")));
+            }
+        }
+        self.sim.time = start_time;
+        self.sim.stop_time = stop_time;
+        OK
+    }
+
+    fn enter_initialization_mode(&mut self) -> Outcome {
+        let sim = &mut self.sim;
+        sim.model = M::initial(&sim.store, sim.time);
+        sim.outputs_stale = true;
+        sim.state = State::InitializationMode;
+        OK
+    }
+
+    fn exit_initialization_mode(&mut self) -> Outcome {
+        let sim = &mut self.sim;
+        sim.model = M::initial(&sim.store, sim.time);
+        sim.outputs_stale = true;
+        sim.state = State::StepComplete;
+        OK
+    }
+
+    fn terminate(&mut self) -> Outcome {
+        self.sim.state = State::Terminated;
+        OK
+    }
+
+    fn reset(&mut self) -> Outcome {
+        self.sim = Simulation::instantiated();
+        OK
+    }
+
+    fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Outcome {
+        self.get(vr, out, &[Kind::Real], |s, slot| s.real()[slot])
+    }
+    fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Outcome {
+        self.get(vr, out, &[Kind::Integer, Kind::Enumeration], |s, slot| s.integer()[slot])
+    }
+    fn get_boolean(&mut self, vr: &[u32], out: &mut [i32]) -> Outcome {
+        self.get(vr, out, &[Kind::Boolean], |s, slot| s.boolean()[slot] as i32)
+    }
+    fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Outcome {
+        self.set(vr, values, &[Kind::Real], |x| x, |s, slot, x| s.real_mut()[slot] = x)
+    }
+    fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Outcome {
+        self.set(vr, values, &[Kind::Integer, Kind::Enumeration], |x| x as f64, |s, slot, x| s.integer_mut()[slot] = x)
+    }
+    fn set_boolean(&mut self, vr: &[u32], values: &[i32]) -> Outcome {
+        // C truth: any non-zero fmi2Boolean is fmi2True.
+        self.set(vr, values, &[Kind::Boolean], |_| 0.0, |s, slot, x| s.boolean_mut()[slot] = x != 0)
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> Outcome {
+        let sim = &mut self.sim;
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(Failure::error(format!("communicationStepSize = {h} must be positive and finite")));
+        }
+        if !t.is_finite() || !same_time(t, sim.time) {
+            return Err(Failure::error(format!(
+                "currentCommunicationPoint = {t} differs from the FMU's time {}: steps must follow each other",
+                sim.time
+            )));
+        }
+        if let Some(stop) = sim.stop_time {
+            if t + h > stop && !same_time(t + h, stop) {
+                return Err(Failure::error(format!("a step to t = {} passes the stop time {stop} set by fmi2SetupExperiment", t + h)));
+            }
+        }
+        sim.model.do_step(&sim.store, t, h).map_err(|refusal| match refusal {
+            StepRefusal::Discard(why) => Failure::discard(why),
+            StepRefusal::Error(why) => Failure::error(why),
+        })?;
+        sim.time = t + h;
+        sim.outputs_stale = true;
+        OK
+    }
+
+    fn snapshot(&self) -> Box<dyn Any + Send> {
+        Box::new(self.sim.clone())
+    }
+
+    fn restore(&mut self, snapshot: &(dyn Any + Send)) -> Outcome {
+        let sim = snapshot
+            .downcast_ref::<Simulation<M>>()
+            .ok_or_else(|| Failure::error(format!("the FMU state was not made by an {} instance", M::DESCRIPTION.model_identifier)))?;
+        self.sim = sim.clone();
+        OK
+    }
+
+    fn serialize(&self, snapshot: &(dyn Any + Send)) -> Result<Vec<u8>, Failure> {
+        let sim = snapshot
+            .downcast_ref::<Simulation<M>>()
+            .ok_or_else(|| Failure::error(format!("the FMU state was not made by an {} instance", M::DESCRIPTION.model_identifier)))?;
+        Ok(super::serialize::encode(sim))
+    }
+
+    fn deserialize(&self, bytes: &[u8]) -> Result<Box<dyn Any + Send>, Failure> {
+        super::serialize::decode::<M>(bytes).map(|sim| Box::new(sim) as Box<dyn Any + Send>).map_err(Failure::error)
+    }
+}

@@ -1,0 +1,9 @@
+//! The FMI 2.0 co-simulation C ABI, written once for both models.
+
+mod exports;
+pub mod instance;
+pub mod logger;
+mod serialize;
+pub mod state;
+
+pub use exports::*;

@@ -1,0 +1,156 @@
+//! The serialized FMU state: an explicit, versioned little-endian layout, never a memory dump.
+//!
+//! ```text
+//! magic      8 bytes   "FTCFMUS\0"
+//! version    u16       FORMAT_VERSION
+//! guid       u16 length + UTF-8 bytes: the model the state belongs to
+//! length     u32       bytes of the payload that follows
+//! payload    state u16 · time f64 · stop flag u8 + stop time f64 · outputs-stale u8 ·
+//!            reals (u32 count + f64s) · integers (u32 count + i32s) · booleans (u32 count + u8s) ·
+//!            dynamic state (u32 count + f64s)
+//! checksum   u32       CRC-32 of every byte before it
+//! ```
+
+use super::instance::Simulation;
+use super::state::State;
+use crate::models::description::ValueStore;
+use crate::models::Model;
+
+const MAGIC: &[u8; 8] = b"FTCFMUS\0";
+pub const FORMAT_VERSION: u16 = 1;
+
+pub fn encode<M: Model>(sim: &Simulation<M>) -> Vec<u8> {
+    let mut payload = Vec::new();
+    payload.extend((sim.state as u16).to_le_bytes());
+    payload.extend(sim.time.to_le_bytes());
+    payload.push(sim.stop_time.is_some() as u8);
+    payload.extend(sim.stop_time.unwrap_or(0.0).to_le_bytes());
+    payload.push(sim.outputs_stale as u8);
+    let store = &sim.store;
+    payload.extend((store.real().len() as u32).to_le_bytes());
+    store.real().iter().for_each(|x| payload.extend(x.to_le_bytes()));
+    payload.extend((store.integer().len() as u32).to_le_bytes());
+    store.integer().iter().for_each(|x| payload.extend(x.to_le_bytes()));
+    payload.extend((store.boolean().len() as u32).to_le_bytes());
+    store.boolean().iter().for_each(|&x| payload.push(x as u8));
+    let mut dynamic = vec![0.0; M::STATE_LEN];
+    sim.model.save_state(&mut dynamic);
+    payload.extend((dynamic.len() as u32).to_le_bytes());
+    dynamic.iter().for_each(|x| payload.extend(x.to_le_bytes()));
+
+    let guid = M::DESCRIPTION.guid.as_bytes();
+    let mut out = Vec::with_capacity(payload.len() + guid.len() + 24);
+    out.extend(MAGIC);
+    out.extend(FORMAT_VERSION.to_le_bytes());
+    out.extend((guid.len() as u16).to_le_bytes());
+    out.extend(guid);
+    out.extend((payload.len() as u32).to_le_bytes());
+    out.extend(payload);
+    let checksum = crc32fast::hash(&out);
+    out.extend(checksum.to_le_bytes());
+    out
+}
+
+/// Reads bytes front to back; every read names what was missing.
+struct Reader<'a> {
+    bytes: &'a [u8],
+}
+
+impl<'a> Reader<'a> {
+    fn take(&mut self, n: usize, what: &str) -> Result<&'a [u8], String> {
+        if self.bytes.len() < n {
+            return Err(format!("the serialized FMU state is truncated (in {what})"));
+        }
+        let (head, rest) = self.bytes.split_at(n);
+        self.bytes = rest;
+        Ok(head)
+    }
+    fn u8(&mut self, what: &str) -> Result<u8, String> {
+        Ok(self.take(1, what)?[0])
+    }
+    fn u16(&mut self, what: &str) -> Result<u16, String> {
+        Ok(u16::from_le_bytes(self.take(2, what)?.try_into().unwrap()))
+    }
+    fn u32(&mut self, what: &str) -> Result<u32, String> {
+        Ok(u32::from_le_bytes(self.take(4, what)?.try_into().unwrap()))
+    }
+    fn f64(&mut self, what: &str) -> Result<f64, String> {
+        Ok(f64::from_le_bytes(self.take(8, what)?.try_into().unwrap()))
+    }
+    fn i32(&mut self, what: &str) -> Result<i32, String> {
+        Ok(i32::from_le_bytes(self.take(4, what)?.try_into().unwrap()))
+    }
+    fn count(&mut self, expected: usize, what: &str) -> Result<(), String> {
+        let n = self.u32(what)? as usize;
+        if n != expected {
+            return Err(format!("the serialized FMU state has {n} {what}, this model has {expected}"));
+        }
+        Ok(())
+    }
+}
+
+pub fn decode<M: Model>(bytes: &[u8]) -> Result<Simulation<M>, String> {
+    if bytes.len() < MAGIC.len() + 4 || &bytes[..MAGIC.len()] != MAGIC {
+        return Err("these bytes are not a serialized ftc-fmu state (bad magic)".into());
+    }
+    let (body, tail) = bytes.split_at(bytes.len() - 4);
+    let stored = u32::from_le_bytes(tail.try_into().unwrap());
+    let mut r = Reader { bytes: &body[MAGIC.len()..] };
+    let version = r.u16("the version")?;
+    if version != FORMAT_VERSION {
+        return Err(format!("serialized FMU state format version {version} is not supported (this FMU reads version {FORMAT_VERSION})"));
+    }
+    let guid_len = r.u16("the GUID length")? as usize;
+    let guid = r.take(guid_len, "the GUID")?;
+    if guid != M::DESCRIPTION.guid.as_bytes() {
+        return Err(format!(
+            "the serialized FMU state belongs to another model (GUID {}), not {} {}",
+            String::from_utf8_lossy(guid),
+            M::DESCRIPTION.model_identifier,
+            M::DESCRIPTION.guid
+        ));
+    }
+    let length = r.u32("the payload length")? as usize;
+    if length != r.bytes.len() {
+        return Err(format!("the serialized FMU state is {} payload bytes long, its header says {length}", r.bytes.len()));
+    }
+    if crc32fast::hash(body) != stored {
+        return Err("the serialized FMU state is corrupted (checksum mismatch)".into());
+    }
+    let state_code = r.u16("the state")?;
+    let state = State::ALL
+        .into_iter()
+        .find(|s| *s as u16 == state_code)
+        .ok_or_else(|| format!("the serialized FMU state has an unknown instance state {state_code}"))?;
+    let time = r.f64("the time")?;
+    let has_stop = r.u8("the stop flag")? != 0;
+    let stop = r.f64("the stop time")?;
+    let outputs_stale = r.u8("the output flag")? != 0;
+    let mut store = M::Store::default();
+    r.count(store.real().len(), "Real values")?;
+    for x in store.real_mut() {
+        *x = r.f64("the Real values")?;
+    }
+    r.count(store.integer().len(), "Integer values")?;
+    for x in store.integer_mut() {
+        *x = r.i32("the Integer values")?;
+    }
+    r.count(store.boolean().len(), "Boolean values")?;
+    for x in store.boolean_mut() {
+        *x = r.u8("the Boolean values")? != 0;
+    }
+    r.count(M::STATE_LEN, "dynamic state values")?;
+    let mut dynamic = vec![0.0; M::STATE_LEN];
+    for x in dynamic.iter_mut() {
+        *x = r.f64("the dynamic state")?;
+    }
+    if !r.bytes.is_empty() {
+        return Err(format!("the serialized FMU state has {} unexpected trailing bytes", r.bytes.len()));
+    }
+    if !time.is_finite() || store.real().iter().any(|x| !x.is_finite()) {
+        return Err("the serialized FMU state holds non-finite values".into());
+    }
+    M::check(&store).map_err(|why| format!("the serialized FMU state holds values this model rejects: {why}"))?;
+    let model = M::restore_state(&store, &dynamic).map_err(|why| format!("the serialized FMU state is invalid: {why}"))?;
+    Ok(Simulation { state, store, model, time, stop_time: has_stop.then_some(stop), outputs_stale })
+}

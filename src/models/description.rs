@@ -1,0 +1,68 @@
+//! The types of the variable tables that build.rs generates from modelDescription/*.xml.
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    Real,
+    Integer,
+    Boolean,
+    Enumeration,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    Input,
+    Output,
+    Parameter,
+    CalculatedParameter,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+/// One ScalarVariable of a model description.
+#[derive(Debug)]
+pub struct Variable {
+    pub name: &'static str,
+    pub value_reference: u32,
+    pub kind: Kind,
+    /// Index into the store's array of this kind (Enumeration values live with the Integers).
+    pub slot: usize,
+    pub causality: Causality,
+    pub variability: Variability,
+    /// Declared bounds (for an Enumeration: its smallest and largest item).
+    pub min: f64,
+    pub max: f64,
+    /// An Enumeration's item values; empty for other kinds.
+    pub items: &'static [i32],
+    pub unit: &'static str,
+    pub description: &'static str,
+}
+
+/// Everything about a model that its XML says.
+#[derive(Debug)]
+pub struct ModelDescription {
+    pub model_identifier: &'static str,
+    pub guid: &'static str,
+    /// The modelDescription.xml to ship, with its GUID filled in.
+    pub xml: &'static str,
+    pub variables: &'static [Variable],
+    pub variable: fn(u32) -> Option<&'static Variable>,
+    pub log_categories: &'static [&'static str],
+    pub default_stop_time: f64,
+    pub default_step_size: f64,
+}
+
+/// Typed slices of a model's generated value store, for the model-independent FMI layer.
+pub trait ValueStore: Clone + Default + Send + 'static {
+    fn real(&self) -> &[f64];
+    fn real_mut(&mut self) -> &mut [f64];
+    fn integer(&self) -> &[i32];
+    fn integer_mut(&mut self) -> &mut [i32];
+    fn boolean(&self) -> &[bool];
+    fn boolean_mut(&mut self) -> &mut [bool];
+}

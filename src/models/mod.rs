@@ -1,0 +1,42 @@
+//! One small file per FMU. A model declares nothing its XML does not: its variables come from the
+//! tables build.rs generates, and it only maps them onto the core.
+
+pub mod controller;
+pub mod description;
+pub mod plant;
+
+use description::{ModelDescription, ValueStore};
+
+/// Why a model refused a step; the model is left at its last good state.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepRefusal {
+    /// This step cannot be taken, but a smaller one could (fmi2Discard).
+    Discard(String),
+    /// The model cannot continue from here (fmi2Error).
+    Error(String),
+}
+
+/// What the FMI layer needs of a model. Parameters and inputs live in the generated `Store`; the
+/// model keeps the core objects built from them and its dynamic state.
+pub trait Model: Clone + Send + 'static {
+    type Store: ValueStore;
+    const DESCRIPTION: &'static ModelDescription;
+    /// Number of f64 values in the dynamic state (what `save_state` writes).
+    const STATE_LEN: usize;
+
+    /// Why these values cannot be simulated, if they cannot. Called on a tentative copy of the
+    /// store before a set is committed, so that a rejected call stores nothing.
+    fn check(store: &Self::Store) -> Result<(), String>;
+    /// The model in its initial state for these values (which `check` accepted) at `time`.
+    fn initial(store: &Self::Store, time: f64) -> Self;
+    /// Tunable parameters changed between steps: take them, keep the dynamic state.
+    fn retune(&mut self, store: &Self::Store);
+    /// Writes the outputs at `time` from the dynamic state and the current inputs.
+    fn update_outputs(&self, store: &mut Self::Store, time: f64);
+    /// Advances the dynamic state from `time` to `time + h`, inputs held.
+    fn do_step(&mut self, store: &Self::Store, time: f64, h: f64) -> Result<(), StepRefusal>;
+    /// The dynamic state, for serialization.
+    fn save_state(&self, out: &mut [f64]);
+    /// A model with these values and this dynamic state.
+    fn restore_state(store: &Self::Store, state: &[f64]) -> Result<Self, String>;
+}
