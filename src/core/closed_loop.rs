@@ -37,8 +37,10 @@ where
 {
     let mut x = start;
     let mut eso = EsoState::start(&x.q);
+    // Time advances as an FMU's does, t_k+1 = t_k + h, so that a master stepping FMUs the same
+    // way sees bit-identical numbers.
+    let mut t = 0.0;
     for k in 0..=steps {
-        let t = k as f64 * h;
         let reference = trajectory.at(t);
         let u = controller.torque(&eso, &x.q, &reference);
         on_sample(&Sample { t, plant: x, reference: reference.position, eso, torque: u });
@@ -47,6 +49,7 @@ where
         }
         eso = controller.observe(&eso, &x.q, &u, h).ok_or(PlantError::SingularInertia { t })?;
         x = plant.advance(t, h, &x, &u)?;
+        t += h;
     }
     Ok(())
 }

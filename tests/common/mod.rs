@@ -1,0 +1,167 @@
+//! A tiny host for the integration tests: instantiates the FMUs through the exported C functions
+//! and captures what they log.
+#![allow(dead_code)]
+
+use fmi_sys::fmi2::logger::callback_logger_handler;
+use fmi_sys::fmi2::*;
+use ftc_fmu::fmi2::*;
+use ftc_fmu::models::controller::ArmController;
+use ftc_fmu::models::plant::ArmPlant;
+use ftc_fmu::models::Model;
+use std::ffi::CString;
+use std::sync::{Mutex, Once};
+
+pub const OK: fmi2Status = fmi2Status_fmi2OK;
+pub const DISCARD: fmi2Status = fmi2Status_fmi2Discard;
+pub const ERROR: fmi2Status = fmi2Status_fmi2Error;
+pub const FATAL: fmi2Status = fmi2Status_fmi2Fatal;
+
+/// (instance name, level, message) of everything logged, by every test thread.
+static MESSAGES: Mutex<Vec<(String, log::Level, String)>> = Mutex::new(Vec::new());
+
+struct Capture;
+
+impl log::Log for Capture {
+    fn enabled(&self, _: &log::Metadata) -> bool {
+        true
+    }
+    fn log(&self, record: &log::Record) {
+        MESSAGES.lock().unwrap().push((record.target().to_string(), record.level(), record.args().to_string()));
+    }
+    fn flush(&self) {}
+}
+
+pub fn callbacks() -> fmi2CallbackFunctions {
+    static INIT: Once = Once::new();
+    INIT.call_once(|| {
+        log::set_logger(&Capture).unwrap();
+        log::set_max_level(log::LevelFilter::Trace);
+    });
+    fmi2CallbackFunctions {
+        logger: Some(callback_logger_handler),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    }
+}
+
+/// Messages logged so far by the instance with this name.
+pub fn messages(instance: &str) -> Vec<String> {
+    MESSAGES.lock().unwrap().iter().filter(|(n, _, _)| n == instance).map(|(_, _, m)| m.clone()).collect()
+}
+
+pub fn last_message(instance: &str) -> String {
+    messages(instance).pop().unwrap_or_default()
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Which {
+    Controller,
+    Plant,
+}
+
+impl Which {
+    pub fn guid(self) -> &'static str {
+        match self {
+            Which::Controller => ArmController::DESCRIPTION.guid,
+            Which::Plant => ArmPlant::DESCRIPTION.guid,
+        }
+    }
+    /// Value reference by variable name.
+    pub fn vr(self, name: &str) -> u32 {
+        let d = match self {
+            Which::Controller => ArmController::DESCRIPTION,
+            Which::Plant => ArmPlant::DESCRIPTION,
+        };
+        d.variables.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}")).value_reference
+    }
+}
+
+/// An instance, freed on drop.
+pub struct Fmu {
+    pub c: fmi2Component,
+    pub name: String,
+    pub which: Which,
+    _callbacks: Box<fmi2CallbackFunctions>,
+}
+
+unsafe impl Send for Fmu {}
+
+impl Fmu {
+    pub fn new(which: Which, name: &str) -> Fmu {
+        let callbacks = Box::new(callbacks());
+        let cname = CString::new(name).unwrap();
+        let guid = CString::new(which.guid()).unwrap();
+        let c = unsafe {
+            fmi2Instantiate(cname.as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &*callbacks, 0, 0)
+        };
+        assert!(!c.is_null(), "instantiate failed: {:?}", messages(name));
+        Fmu { c, name: name.to_string(), which, _callbacks: callbacks }
+    }
+
+    /// Instantiated, set up at t = 0 and initialised: ready to step.
+    pub fn ready(which: Which, name: &str) -> Fmu {
+        let f = Fmu::new(which, name);
+        assert_eq!(f.setup(0.0, None), OK);
+        assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
+        assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, OK);
+        f
+    }
+
+    pub fn setup(&self, start: f64, stop: Option<f64>) -> fmi2Status {
+        unsafe { fmi2SetupExperiment(self.c, 0, 0.0, start, stop.is_some() as i32, stop.unwrap_or(0.0)) }
+    }
+
+    pub fn set_real(&self, names: &[&str], values: &[f64]) -> fmi2Status {
+        let vr: Vec<u32> = names.iter().map(|n| self.which.vr(n)).collect();
+        unsafe { fmi2SetReal(self.c, vr.as_ptr(), vr.len(), values.as_ptr()) }
+    }
+
+    pub fn set_integer(&self, names: &[&str], values: &[i32]) -> fmi2Status {
+        let vr: Vec<u32> = names.iter().map(|n| self.which.vr(n)).collect();
+        unsafe { fmi2SetInteger(self.c, vr.as_ptr(), vr.len(), values.as_ptr()) }
+    }
+
+    pub fn set_boolean(&self, names: &[&str], values: &[bool]) -> fmi2Status {
+        let vr: Vec<u32> = names.iter().map(|n| self.which.vr(n)).collect();
+        let v: Vec<i32> = values.iter().map(|&b| b as i32).collect();
+        unsafe { fmi2SetBoolean(self.c, vr.as_ptr(), vr.len(), v.as_ptr()) }
+    }
+
+    pub fn get_real(&self, names: &[&str]) -> Vec<f64> {
+        let vr: Vec<u32> = names.iter().map(|n| self.which.vr(n)).collect();
+        let mut out = vec![f64::NAN; vr.len()];
+        let status = unsafe { fmi2GetReal(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) };
+        assert_eq!(status, OK, "{:?}", last_message(&self.name));
+        out
+    }
+
+    pub fn step(&self, t: f64, h: f64) -> fmi2Status {
+        unsafe { fmi2DoStep(self.c, t, h, 1) }
+    }
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        unsafe { fmi2FreeInstance(self.c) }
+    }
+}
+
+/// The paper's loop through the C ABI: get q, set q, get tau, set tau, step both.
+pub fn closed_loop(controller: &Fmu, plant: &Fmu, h: f64, steps: usize, mut each: impl FnMut(usize, &[f64], &[f64])) {
+    let mut t = 0.0;
+    for k in 0..=steps {
+        let q = plant.get_real(&["q[1]", "q[2]"]);
+        assert_eq!(controller.set_real(&["q[1]", "q[2]"], &q), OK);
+        let tau = controller.get_real(&["tau[1]", "tau[2]"]);
+        each(k, &q, &tau);
+        if k == steps {
+            break;
+        }
+        assert_eq!(plant.set_real(&["tau[1]", "tau[2]"], &tau), OK);
+        assert_eq!(controller.step(t, h), OK, "{}", last_message(&controller.name));
+        assert_eq!(plant.step(t, h), OK, "{}", last_message(&plant.name));
+        t += h;
+    }
+}

@@ -1,0 +1,146 @@
+"""Each FMU on its own, as an importer sees it."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import read_model_description, simulate_fmu
+from fmpy.validation import validate_fmu
+
+import arm_reference as arm
+from ftc_master import CONTROLLER_FMU, PLANT_FMU, Slave
+
+BOTH = [CONTROLLER_FMU, PLANT_FMU]
+
+
+@pytest.mark.parametrize("fmu", BOTH, ids=lambda p: p.stem)
+def test_fmpy_validation_reports_no_problem(fmu):
+    assert validate_fmu(str(fmu)) == []
+
+
+@pytest.mark.parametrize("fmu", BOTH, ids=lambda p: p.stem)
+def test_fmutool_check_passes(fmu):
+    fmutool = Path(sys.executable).with_name("fmutool")
+    out = subprocess.run([str(fmutool), "-input", str(fmu), "-check"], capture_output=True, text=True)
+    text = out.stdout + out.stderr
+    assert out.returncode == 0, text
+    assert "compliant with FMI-2.0" in text and "No semantic error" in text, text
+
+
+@pytest.mark.parametrize("fmu", BOTH, ids=lambda p: p.stem)
+def test_default_experiment_is_the_papers(fmu):
+    d = read_model_description(str(fmu))
+    assert (d.defaultExperiment.startTime, d.defaultExperiment.stopTime, d.defaultExperiment.stepSize) == ("0", "30", "0.001")
+    assert d.variableNamingConvention == "structured"
+    assert d.coSimulation.modelIdentifier == fmu.stem
+
+
+def _vars(fmu):
+    return {v.name: v for v in read_model_description(str(fmu)).modelVariables}
+
+
+# The interface of the foundation issue: name -> (causality, type, unit, start).
+CONTROLLER = {
+    **{f"q[{i}]": ("input", "Real", "rad", "0") for i in (1, 2)},
+    **{f"q_ref[{i}]": ("input", "Real", "rad", "0") for i in (1, 2)},
+    **{f"qdot_ref[{i}]": ("input", "Real", "rad/s", "0") for i in (1, 2)},
+    **{f"qddot_ref[{i}]": ("input", "Real", "rad/s2", "0") for i in (1, 2)},
+    **{f"tau[{i}]": ("output", "Real", "N.m", None) for i in (1, 2)},
+    **{f"q_hat[{i}]": ("output", "Real", "rad", None) for i in (1, 2)},
+    **{f"qdot_hat[{i}]": ("output", "Real", "rad/s", None) for i in (1, 2)},
+    **{f"zeta_hat[{i}]": ("output", "Real", "rad/s2", None) for i in (1, 2)},
+    **{f"q_des[{i}]": ("output", "Real", "rad", None) for i in (1, 2)},
+    **{f"e[{i}]": ("output", "Real", "rad", None) for i in (1, 2)},
+    "law": ("parameter", "Enumeration", None, "3"),
+    "reference": ("parameter", "Enumeration", None, "1"),
+    "gamma1": ("parameter", "Real", None, "8"), "gamma2": ("parameter", "Real", None, "28"),
+    "gamma3": ("parameter", "Real", None, "7"), "epsilon": ("parameter", "Real", None, "0.01"),
+    "kp": ("parameter", "Real", "1/s2", "500"), "kv": ("parameter", "Real", "1/s", "200"),
+    "m1": ("parameter", "Real", "kg", "1.5"), "m2": ("parameter", "Real", "kg", "1.3"),
+    "l1": ("parameter", "Real", "m", "1"), "l2": ("parameter", "Real", "m", "0.8"),
+    "r1": ("parameter", "Real", "m", "0.5"), "r2": ("parameter", "Real", "m", "0.4"),
+    "I1": ("parameter", "Real", "kg.m2", "1"), "I2": ("parameter", "Real", "kg.m2", "0.8"),
+    "g": ("parameter", "Real", "m/s2", "9.81"),
+}
+PLANT = {
+    **{f"tau[{i}]": ("input", "Real", "N.m", "0") for i in (1, 2)},
+    **{f"q[{i}]": ("output", "Real", "rad", None) for i in (1, 2)},
+    **{f"qdot[{i}]": ("output", "Real", "rad/s", None) for i in (1, 2)},
+    **{f"zeta[{i}]": ("output", "Real", "rad/s2", None) for i in (1, 2)},
+    **{f"kappa[{i}]": ("output", "Real", None, None) for i in (1, 2)},
+    **{k: CONTROLLER[k] for k in ("m1", "m2", "l1", "l2", "r1", "r2", "I1", "I2", "g")},
+    **{f"q0[{i}]": ("parameter", "Real", "rad", "0") for i in (1, 2)},
+    **{f"qdot0[{i}]": ("parameter", "Real", "rad/s", "0") for i in (1, 2)},
+    "friction": ("parameter", "Boolean", None, "true"),
+    "disturbance": ("parameter", "Boolean", None, "true"),
+    "fault": ("parameter", "Enumeration", None, "0"),
+    "incipient.Tf[1]": ("parameter", "Real", "s", "15"), "incipient.Tf[2]": ("parameter", "Real", "s", "20"),
+    **{f"incipient.rate[{i}]": ("parameter", "Real", "1/s", "8") for i in (1, 2)},
+    **{f"abrupt.Tf[{i}]": ("parameter", "Real", "s", "10") for i in (1, 2)},
+    **{f"abrupt.rate[{i}]": ("parameter", "Real", "1/s", "12") for i in (1, 2)},
+    "abrupt.theta[1]": ("parameter", "Real", "rad/s2", "-8"), "abrupt.theta[2]": ("parameter", "Real", "rad/s2", "-9"),
+    **{f"fault_scale[{i}]": ("parameter", "Real", None, "1") for i in (1, 2)},
+}
+
+
+@pytest.mark.parametrize("fmu, contract", [(CONTROLLER_FMU, CONTROLLER), (PLANT_FMU, PLANT)], ids=["ArmController", "ArmPlant"])
+def test_interface_is_the_contract(fmu, contract):
+    variables = _vars(fmu)
+    for name, (causality, type_, unit, start) in contract.items():
+        v = variables[name]
+        assert (v.causality, v.type, v.unit, v.start) == (causality, type_, unit, start), name
+        assert v.description
+    enums = {t.name: {i.name: int(i.value) for i in t.items} for t in read_model_description(str(fmu)).typeDefinitions}
+    if fmu == CONTROLLER_FMU:
+        assert enums[variables["law"].declaredType.name] == {"CTC": 1, "CTC_ESO": 2, "Proposed": 3}
+        assert enums[variables["reference"].declaredType.name] == {"paper": 1, "external": 2}
+    else:
+        assert enums[variables["fault"].declaredType.name] == {"none": 0, "incipient": 1, "abrupt": 2}
+
+
+def test_tau_declares_its_direct_feedthrough():
+    d = read_model_description(str(CONTROLLER_FMU))
+    tau1 = next(u for u in d.outputs if u.variable.name == "tau[1]")
+    assert {v.name for v in tau1.dependencies} == {f"{n}[{i}]" for n in ("q", "q_ref", "qdot_ref", "qddot_ref") for i in (1, 2)}
+
+
+def test_plant_alone_with_simulate_fmu_shows_the_abrupt_fault():
+    r = simulate_fmu(str(PLANT_FMU), stop_time=12.0, start_values={"fault": 2}, output=["kappa[1]", "kappa[2]", "q[1]"])
+    before, after = r[r["time"] < 9.99], r[-1]
+    assert np.all(before["kappa[1]"] == 0.0)
+    assert after["time"] == pytest.approx(12.0)
+    assert after["kappa[1]"] == pytest.approx(1 - np.exp(-12 * 2.0), abs=1e-12)
+    assert np.all(np.isfinite(r["q[1]"]))
+
+
+def test_controller_alone_with_simulate_fmu_tracks_nothing_but_reports_the_reference():
+    # The observer's forward-Euler step must stay below its stability limit (~3 ms for the
+    # paper's gains), so ask for the paper's 1 ms instead of fmpy's coarser output grid.
+    r = simulate_fmu(str(CONTROLLER_FMU), stop_time=2.0, output_interval=1e-3, output=["q_des[1]", "q_des[2]", "e[1]", "tau[1]"])
+    xd = np.array([arm.desired(t)[0] for t in r["time"]])
+    assert np.allclose(r["q_des[1]"], xd[:, 0], atol=1e-12) and np.allclose(r["q_des[2]"], xd[:, 1], atol=1e-12)
+    assert np.allclose(r["e[1]"], -xd[:, 0], atol=1e-12)  # q stays at its start value 0
+    assert np.all(np.isfinite(r["tau[1]"]))
+
+
+def test_tau_is_computed_from_the_q_just_set():
+    """Direct feedthrough: after setting q at a communication point, tau is the proposed law
+    (eq. 16) evaluated on that q and the observer state there."""
+    c = Slave(CONTROLLER_FMU, "controller")
+    try:
+        c.fmu.setupExperiment(startTime=0.0)
+        c.fmu.enterInitializationMode()
+        c.fmu.exitInitializationMode()  # x_hat = (q(0) = 0, 0, 0)
+        q = np.array([0.01, -0.02])
+        c.fmu.setReal(c.vrs(["q[1]", "q[2]"]), list(q))
+        tau = np.array(c.fmu.getReal(c.vrs(["tau[1]", "tau[2]"])))
+    finally:
+        c.free()
+    xd, xd_dot, xd_ddot = arm.desired(0.0)
+    a2 = 28 / 0.01 ** 2
+    m = arm.inertia(q)
+    u0 = m @ (xd_ddot - 200 * (0 - xd_dot) - 500 * (q - xd)) + arm.coriolis(q, np.zeros(2)) + arm.gravity(q)
+    expected = u0 - m @ (a2 * (q - 0.0) + 0.0)
+    assert np.allclose(tau, expected, rtol=1e-12, atol=1e-9)
