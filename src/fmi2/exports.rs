@@ -523,3 +523,26 @@ const _: () = {
     let _: fmi2GetBooleanStatusTYPE = Some(fmi2GetBooleanStatus);
     let _: fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);
 };
+
+/// Seams for the Rust tests. Nothing here is exported from the shared library (no
+/// `#[no_mangle]`), so hosts never see it.
+#[doc(hidden)]
+pub mod testing {
+    use super::*;
+
+    /// The state-machine state of an instance.
+    ///
+    /// # Safety
+    /// `c` is a live pointer from `fmi2Instantiate`.
+    pub unsafe fn state(c: fmi2Component) -> State {
+        (*(c as *mut Component)).state()
+    }
+
+    /// Runs `body` inside the wrapper every exported function uses, as `function` would.
+    ///
+    /// # Safety
+    /// `c` is NULL or a live pointer from `fmi2Instantiate`.
+    pub unsafe fn guarded(c: fmi2Component, function: Function, body: impl FnOnce() -> fmi2Status) -> fmi2Status {
+        call(c, function, String::new, |_| Ok(body()))
+    }
+}

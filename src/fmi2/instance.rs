@@ -95,19 +95,21 @@ impl<M: Model> Instance<M> {
         })
     }
 
-    fn lookup_kind(vr: u32, kinds: &[Kind], getter: &str) -> Result<&'static Variable, Failure> {
+    /// The variable behind `vr`, if it is of a kind that the `access` functions (Real, Integer
+    /// or Boolean) serve.
+    fn lookup_kind(vr: u32, access: Kind) -> Result<&'static Variable, Failure> {
         let v = Self::lookup(vr)?;
-        if !kinds.contains(&v.kind) {
-            let right = match v.kind {
-                Kind::Real => "Real",
-                Kind::Integer | Kind::Enumeration => "Integer",
-                Kind::Boolean => "Boolean",
-            };
+        let served_by = |k: Kind| match k {
+            Kind::Real => Kind::Real,
+            Kind::Integer | Kind::Enumeration => Kind::Integer,
+            Kind::Boolean => Kind::Boolean,
+        };
+        if served_by(v.kind) != access {
             return Err(Failure::error(format!(
-                "value reference {vr} ({}) is of type {:?}, not {getter}: use fmi2{}{right}",
+                "value reference {vr} ({}) is of type {:?}, not {access:?}: use the fmi2Get/fmi2Set functions for {:?}",
                 v.name,
                 v.kind,
-                if getter.starts_with("get") { "Get" } else { "Set" }
+                served_by(v.kind)
             )));
         }
         Ok(v)
@@ -121,9 +123,9 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    fn get<T: Copy>(&mut self, vr: &[u32], out: &mut [T], kinds: &[Kind], read: impl Fn(&M::Store, usize) -> T) -> Outcome {
+    fn get<T: Copy>(&mut self, vr: &[u32], out: &mut [T], access: Kind, read: impl Fn(&M::Store, usize) -> T) -> Outcome {
         for &r in vr {
-            Self::lookup_kind(r, kinds, "get")?;
+            Self::lookup_kind(r, access)?;
         }
         self.refresh_outputs();
         for (o, &r) in out.iter_mut().zip(vr) {
@@ -163,25 +165,47 @@ impl<M: Model> Instance<M> {
 
     /// Sets all values on a copy of the store, lets the model check the result, and commits it
     /// only if everything was accepted: a rejected call stores nothing.
-    fn set<T: Copy>(&mut self, vr: &[u32], values: &[T], kinds: &[Kind], as_f64: impl Fn(T) -> f64, write: impl Fn(&mut M::Store, usize, T)) -> Outcome {
+    fn set<T: Copy>(&mut self, vr: &[u32], values: &[T], access: Kind, as_f64: impl Fn(T) -> f64, write: impl Fn(&mut M::Store, usize, T)) -> Outcome {
         let mut tentative = self.sim.store.clone();
         let mut retune = false;
         for (&r, &value) in vr.iter().zip(values) {
-            let v = Self::lookup_kind(r, kinds, "set")?;
+            let v = Self::lookup_kind(r, access)?;
             self.check_settable(v, as_f64(value))?;
             write(&mut tentative, v.slot, value);
             retune |= v.causality == Causality::Parameter;
         }
         M::check(&tentative).map_err(|why| Failure::error(format!("rejected: {why}")))?;
         let sim = &mut self.sim;
-        sim.store = tentative;
-        sim.outputs_stale = true;
-        match sim.state {
+        let model = match sim.state {
             // Until initialisation ends, the initial state follows the values as they are set.
-            State::InitializationMode => sim.model = M::initial(&sim.store, sim.time),
-            State::StepComplete if retune => sim.model.retune(&sim.store),
-            _ => {}
+            State::InitializationMode => Some(M::initial(&tentative, sim.time)),
+            State::StepComplete if retune => {
+                let mut model = sim.model.clone();
+                model.retune(&tentative);
+                Some(model)
+            }
+            _ => None,
+        };
+        // Where outputs exist, compute them now: a finite input whose outputs would overflow
+        // (q = 1e300 through kp) is refused here rather than read back as inf.
+        let computed = matches!(sim.state, State::InitializationMode | State::StepComplete);
+        if computed {
+            model.as_ref().unwrap_or(&sim.model).update_outputs(&mut tentative, sim.time);
+            if let Some(v) = M::DESCRIPTION.variables.iter().find(|v| {
+                v.kind == Kind::Real && v.causality == Causality::Output && !tentative.real()[v.slot].is_finite()
+            }) {
+                return Err(Failure::error(format!(
+                    "rejected: with these values the output {} would be {}",
+                    v.name,
+                    tentative.real()[v.slot]
+                )));
+            }
         }
+        sim.store = tentative;
+        if let Some(model) = model {
+            sim.model = model;
+        }
+        sim.outputs_stale = !computed;
         OK
     }
 }
@@ -247,23 +271,23 @@ impl<M: Model> Slave for Instance<M> {
     }
 
     fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Outcome {
-        self.get(vr, out, &[Kind::Real], |s, slot| s.real()[slot])
+        self.get(vr, out, Kind::Real, |s, slot| s.real()[slot])
     }
     fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Outcome {
-        self.get(vr, out, &[Kind::Integer, Kind::Enumeration], |s, slot| s.integer()[slot])
+        self.get(vr, out, Kind::Integer, |s, slot| s.integer()[slot])
     }
     fn get_boolean(&mut self, vr: &[u32], out: &mut [i32]) -> Outcome {
-        self.get(vr, out, &[Kind::Boolean], |s, slot| s.boolean()[slot] as i32)
+        self.get(vr, out, Kind::Boolean, |s, slot| s.boolean()[slot] as i32)
     }
     fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Outcome {
-        self.set(vr, values, &[Kind::Real], |x| x, |s, slot, x| s.real_mut()[slot] = x)
+        self.set(vr, values, Kind::Real, |x| x, |s, slot, x| s.real_mut()[slot] = x)
     }
     fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Outcome {
-        self.set(vr, values, &[Kind::Integer, Kind::Enumeration], |x| x as f64, |s, slot, x| s.integer_mut()[slot] = x)
+        self.set(vr, values, Kind::Integer, |x| x as f64, |s, slot, x| s.integer_mut()[slot] = x)
     }
     fn set_boolean(&mut self, vr: &[u32], values: &[i32]) -> Outcome {
         // C truth: any non-zero fmi2Boolean is fmi2True.
-        self.set(vr, values, &[Kind::Boolean], |_| 0.0, |s, slot, x| s.boolean_mut()[slot] = x != 0)
+        self.set(vr, values, Kind::Boolean, |_| 0.0, |s, slot, x| s.boolean_mut()[slot] = x != 0)
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Outcome {

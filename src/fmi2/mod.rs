@@ -7,3 +7,4 @@ mod serialize;
 pub mod state;
 
 pub use exports::*;
+pub use state::{Function, State};

@@ -112,7 +112,7 @@ pub fn decode<M: Model>(bytes: &[u8]) -> Result<Simulation<M>, String> {
     }
     let length = r.u32("the payload length")? as usize;
     if length != r.bytes.len() {
-        return Err(format!("the serialized FMU state is {} payload bytes long, its header says {length}", r.bytes.len()));
+        return Err(format!("the serialized FMU state is truncated or padded: {} payload bytes, its header says {length}", r.bytes.len()));
     }
     if crc32fast::hash(body) != stored {
         return Err("the serialized FMU state is corrupted (checksum mismatch)".into());
