@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 from fmpy import extract, read_model_description
+from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -59,7 +60,11 @@ class Slave:
                 raise TypeError(f"{name}: type {v.type} is not supported")
 
     def free(self):
-        self.fmu.terminate()
+        """Terminates where the instance is stepping (after an error only freeing is legal) and frees it."""
+        try:
+            self.fmu.terminate()
+        except FMICallException:
+            pass
         self.fmu.freeInstance()
         shutil.rmtree(self._unzipped, ignore_errors=True)
 

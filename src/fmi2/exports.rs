@@ -58,6 +58,8 @@ unsafe fn call(c: fmi2Component, function: Function, describe: impl FnOnce() -> 
             let category = Category::of_status(failure.status);
             component.logger().log(failure.status, category, &format!("{}: {}", function.name(), failure.message));
             match failure.status {
+                // Nothing leads out of Fatal, not even another error.
+                _ if component.state() == State::Fatal => {}
                 s if s == fmi2Status_fmi2Discard && function == Function::DoStep => component.set_state(State::StepFailed),
                 s if s == fmi2Status_fmi2Error => component.set_state(State::Error),
                 s if s == fmi2Status_fmi2Fatal => component.set_state(State::Fatal),
