@@ -367,8 +367,18 @@ fn generate(model: &str, d: &Description, xml: &str, guid: &str) -> String {
     let mut modules: BTreeMap<&str, String> = BTreeMap::new();
     let mut arrays: BTreeMap<(&str, String), BTreeMap<usize, usize>> = BTreeMap::new();
     let mut starts: BTreeMap<&str, Vec<String>> = BTreeMap::new();
+    // Inputs some output depends on directly (ModelStructure/Outputs dependencies; an output
+    // without the attribute depends on everything).
+    let mut feeds_through = BTreeSet::new();
+    for (_, deps) in &d.outputs {
+        match deps {
+            Some(deps) => feeds_through.extend(deps.iter().copied()),
+            None => feeds_through.extend(1..=d.variables.len()),
+        }
+    }
     let mut table = String::new();
-    for v in &d.variables {
+    for (k, v) in d.variables.iter().enumerate() {
+        let direct = v.causality == "input" && feeds_through.contains(&(k + 1));
         let store = match v.kind.as_str() {
             "Real" => "real",
             "Boolean" => "boolean",
@@ -417,7 +427,7 @@ fn generate(model: &str, d: &Description, xml: &str, guid: &str) -> String {
         };
         writeln!(
             table,
-            "    Variable {{ name: {}, value_reference: {}, kind: Kind::{kind}, slot: {slot}, causality: Causality::{causality}, variability: Variability::{variability}, min: {min}, max: {max}, items: {items}, unit: {}, description: {} }},",
+            "    Variable {{ name: {}, value_reference: {}, kind: Kind::{kind}, slot: {slot}, causality: Causality::{causality}, variability: Variability::{variability}, min: {min}, max: {max}, items: {items}, feeds_through: {direct}, unit: {}, description: {} }},",
             rust_str(&v.name),
             v.value_reference,
             rust_str(v.unit.as_deref().unwrap_or("")),

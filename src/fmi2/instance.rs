@@ -167,14 +167,18 @@ impl<M: Model> Instance<M> {
     /// only if everything was accepted: a rejected call stores nothing.
     fn set<T: Copy>(&mut self, vr: &[u32], values: &[T], access: Kind, as_f64: impl Fn(T) -> f64, write: impl Fn(&mut M::Store, usize, T)) -> Outcome {
         let mut tentative = self.sim.store.clone();
-        let mut retune = false;
+        let (mut retune, mut feeds_through) = (false, false);
         for (&r, &value) in vr.iter().zip(values) {
             let v = Self::lookup_kind(r, access)?;
             self.check_settable(v, as_f64(value))?;
             write(&mut tentative, v.slot, value);
             retune |= v.causality == Causality::Parameter;
+            feeds_through |= v.feeds_through;
         }
-        M::check(&tentative).map_err(|why| Failure::error(format!("rejected: {why}")))?;
+        // Inputs cannot make a parameter set invalid; only parameter changes need the model's check.
+        if retune {
+            M::check(&tentative).map_err(|why| Failure::error(format!("rejected: {why}")))?;
+        }
         let sim = &mut self.sim;
         let model = match sim.state {
             // Until initialisation ends, the initial state follows the values as they are set.
@@ -186,9 +190,10 @@ impl<M: Model> Instance<M> {
             }
             _ => None,
         };
-        // Where outputs exist, compute them now: a finite input whose outputs would overflow
-        // (q = 1e300 through kp) is refused here rather than read back as inf.
-        let computed = matches!(sim.state, State::InitializationMode | State::StepComplete);
+        // Where outputs exist and these values reach them, compute them now: a finite input whose
+        // outputs would overflow (q = 1e300 through kp) is refused here rather than read back as
+        // inf. Outputs that no set value reaches directly wait for the next get.
+        let computed = (retune || feeds_through) && matches!(sim.state, State::InitializationMode | State::StepComplete);
         if computed {
             model.as_ref().unwrap_or(&sim.model).update_outputs(&mut tentative, sim.time);
             if let Some(v) = M::DESCRIPTION.variables.iter().find(|v| {
@@ -205,7 +210,7 @@ impl<M: Model> Instance<M> {
         if let Some(model) = model {
             sim.model = model;
         }
-        sim.outputs_stale = !computed;
+        sim.outputs_stale = !computed && (sim.outputs_stale || retune || feeds_through);
         OK
     }
 }
@@ -305,6 +310,12 @@ impl<M: Model> Slave for Instance<M> {
             if t + h > stop && !same_time(t + h, stop) {
                 return Err(Failure::error(format!("a step to t = {} passes the stop time {stop} set by fmi2SetupExperiment", t + h)));
             }
+        }
+        // The model steps with its outputs at t current: the controller holds the very torque
+        // the master read (or would have read) at this point.
+        if sim.outputs_stale {
+            sim.model.update_outputs(&mut sim.store, sim.time);
+            sim.outputs_stale = false;
         }
         sim.model.do_step(&sim.store, t, h).map_err(|refusal| match refusal {
             StepRefusal::Discard(why) => Failure::discard(why),

@@ -113,8 +113,8 @@ impl Model for ArmController {
             )));
         }
         let q = pair(store, real::Q);
-        // The torque held over this step is the one the master read at this point (eq. 16).
-        let u = self.core.torque(&self.eso, &q, &self.reference(store, time));
+        // The torque held over this step is the one the outputs hold at this point (eq. 16).
+        let u = pair(store, real::TAU);
         match self.core.observe(&self.eso, &q, &u, h) {
             Some(next) if next.is_finite() && u.iter().all(|x| x.is_finite()) => {
                 self.eso = next;

@@ -39,6 +39,8 @@ pub struct Variable {
     pub max: f64,
     /// An Enumeration's item values; empty for other kinds.
     pub items: &'static [i32],
+    /// An input that some output depends on directly (ModelStructure/Outputs).
+    pub feeds_through: bool,
     pub unit: &'static str,
     pub description: &'static str,
 }

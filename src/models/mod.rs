@@ -33,7 +33,8 @@ pub trait Model: Clone + Send + 'static {
     fn retune(&mut self, store: &Self::Store);
     /// Writes the outputs at `time` from the dynamic state and the current inputs.
     fn update_outputs(&self, store: &mut Self::Store, time: f64);
-    /// Advances the dynamic state from `time` to `time + h`, inputs held.
+    /// Advances the dynamic state from `time` to `time + h`, inputs held; the store's outputs
+    /// are those at `time`.
     fn do_step(&mut self, store: &Self::Store, time: f64, h: f64) -> Result<(), StepRefusal>;
     /// The dynamic state, for serialization.
     fn save_state(&self, out: &mut [f64]);
