@@ -10,7 +10,7 @@ use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::fmt::Write as _;
 use std::path::Path;
 
-const MODELS: &[&str] = &["ArmController", "ArmPlant"];
+const MODELS: &[&str] = &["ArmController", "ArmPlant", "PassThrough"];
 const GUID_PLACEHOLDER: &str = "@GUID@";
 /// Categories every description must declare: the FMI layer logs through them.
 const REQUIRED_LOG_CATEGORIES: &[&str] =

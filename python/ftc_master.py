@@ -87,6 +87,24 @@ class Run:
         return {"t": self.t, **self.plant, **self.controller}
 
 
+def run_loop(ctrl: Slave, plant: Slave, vr_plant_out, vr_ctrl_q, vr_ctrl_out, vr_plant_tau, h: float, steps: int):
+    """The master loop proper: the first two plant outputs feed the controller's inputs, the
+    first two controller outputs feed the plant's. Returns both output logs, one row per t_k."""
+    plant_log = np.empty((steps + 1, len(vr_plant_out)))
+    ctrl_log = np.empty((steps + 1, len(vr_ctrl_out)))
+    for k in range(steps + 1):
+        t = k * h
+        plant_log[k] = y = plant.fmu.getReal(vr_plant_out)
+        ctrl.fmu.setReal(vr_ctrl_q, y[:2])
+        ctrl_log[k] = u = ctrl.fmu.getReal(vr_ctrl_out)
+        if k == steps:
+            break
+        plant.fmu.setReal(vr_plant_tau, u[:2])
+        ctrl.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        plant.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+    return plant_log, ctrl_log
+
+
 def closed_loop(law: str = "Proposed", fault: str = "abrupt", h: float = 1e-3, stop_time: float = 30.0,
                 controller_values: dict | None = None, plant_values: dict | None = None,
                 controller_fmu: Path = CONTROLLER_FMU, plant_fmu: Path = PLANT_FMU) -> Run:
@@ -101,26 +119,15 @@ def closed_loop(law: str = "Proposed", fault: str = "abrupt", h: float = 1e-3, s
         for s in (ctrl, plant):
             s.fmu.enterInitializationMode()
         vr_plant_q, vr_ctrl_q = plant.vrs(["q[1]", "q[2]"]), ctrl.vrs(["q[1]", "q[2]"])
-        vr_ctrl_tau, vr_plant_tau = ctrl.vrs(["tau[1]", "tau[2]"]), plant.vrs(["tau[1]", "tau[2]"])
+        vr_plant_tau = plant.vrs(["tau[1]", "tau[2]"])
         # The observer starts at the measured position: x_hat1(0) = q(0).
         ctrl.fmu.setReal(vr_ctrl_q, plant.fmu.getReal(vr_plant_q))
         for s in (ctrl, plant):
             s.fmu.exitInitializationMode()
 
         steps = int(round(stop_time / h))
-        vr_plant_out, vr_ctrl_out = plant.vrs(PLANT_OUTPUTS), ctrl.vrs(CONTROLLER_OUTPUTS)
-        plant_log = np.empty((steps + 1, len(PLANT_OUTPUTS)))
-        ctrl_log = np.empty((steps + 1, len(CONTROLLER_OUTPUTS)))
-        for k in range(steps + 1):
-            t = k * h
-            plant_log[k] = y = plant.fmu.getReal(vr_plant_out)
-            ctrl.fmu.setReal(vr_ctrl_q, y[:2])
-            ctrl_log[k] = u = ctrl.fmu.getReal(vr_ctrl_out)
-            if k == steps:
-                break
-            plant.fmu.setReal(vr_plant_tau, u[:2])
-            ctrl.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
-            plant.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        plant_log, ctrl_log = run_loop(ctrl, plant, plant.vrs(PLANT_OUTPUTS), vr_ctrl_q, ctrl.vrs(CONTROLLER_OUTPUTS),
+                                       vr_plant_tau, h, steps)
         return Run(t=np.arange(steps + 1) * h,
                    plant={n: plant_log[:, i] for i, n in enumerate(PLANT_OUTPUTS)},
                    controller={n: ctrl_log[:, i] for i, n in enumerate(CONTROLLER_OUTPUTS)})

@@ -217,6 +217,12 @@ fn non_finite_out_of_range_and_meaningless_values_are_refused_and_nothing_is_sto
     // A finite input whose torque would overflow is refused too.
     assert_eq!(f.set_real(&["q[1]"], &[1e306]), ERROR);
     assert!(last_message("rule3-values").contains("the output tau[1] would be"));
+    // Between steps too, where inputs are written in place and rolled back.
+    let f = Fmu::ready(Which::Controller, "rule3-in-place");
+    let before = f.get_real(&["q[1]", "q[2]", "tau[1]"]);
+    assert_eq!(f.set_real(&["q[2]", "q[1]", "q[2]"], &[0.3, 1e306, 0.4]), ERROR);
+    assert!(last_message("rule3-in-place").contains("the output tau[1] would be"));
+    assert_eq!(f.get_real(&["q[1]", "q[2]", "tau[1]"]), before);
 }
 
 #[test]

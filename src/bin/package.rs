@@ -4,6 +4,7 @@
 
 use ftc_fmu::models::controller::ArmController;
 use ftc_fmu::models::description::{Causality, Kind, ModelDescription};
+use ftc_fmu::models::pass_through::PassThrough;
 use ftc_fmu::models::plant::ArmPlant;
 use ftc_fmu::models::Model;
 use std::io::Write;
@@ -29,6 +30,8 @@ With fmpy:
 
 fn overview(model: &str) -> &'static str {
     match model {
+        "PassThrough" => "A benchmark helper that copies its two inputs to twelve outputs and does nothing else: \
+            driving two of them in the arm loop's call pattern measures a master's own overhead.",
         "ArmController" => "The extended state observer (ESO, eq. 5) estimates the joint velocities and the lumped \
             unknown input (friction, disturbance and actuator fault) from measured positions alone; a computed-torque \
             controller uses these estimates. <code>law</code> selects plain CTC, CTC with the traditional ESO \
@@ -41,7 +44,7 @@ fn overview(model: &str) -> &'static str {
             added to the acceleration (eqs. 1&ndash;3). <code>fault</code> selects none, the incipient fault of case 1 \
             or the abrupt fault of case 2; each profile keeps its own parameters with the paper's values. The torque \
             input is held over each communication step, which is integrated with classical RK4 in substeps of at most \
-            0.1 ms (split at the fault onsets), so any step size is accurate.",
+            1 ms (split at the fault onsets), so any step size is accurate.",
     }
 }
 
@@ -127,5 +130,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let path = write_fmu(d, &library, &out_dir)?;
         println!("wrote {}", path.display());
     }
+    // The benchmarks' do-nothing FMU, kept apart from the two that users take.
+    let bench_dir = out_dir.join("bench");
+    std::fs::create_dir_all(&bench_dir)?;
+    println!("wrote {}", write_fmu(PassThrough::DESCRIPTION, &library, &bench_dir)?.display());
     Ok(())
 }

@@ -42,13 +42,13 @@ where
     let mut t = 0.0;
     for k in 0..=steps {
         let reference = trajectory.at(t);
-        let u = controller.torque(&eso, &x.q, &reference);
-        on_sample(&Sample { t, plant: x, reference: reference.position, eso, torque: u });
+        let command = controller.command(&eso, &x.q, &reference).ok_or(PlantError::SingularInertia { t })?;
+        on_sample(&Sample { t, plant: x, reference: reference.position, eso, torque: command.torque });
         if k == steps {
             break;
         }
-        eso = controller.observe(&eso, &x.q, &u, h).ok_or(PlantError::SingularInertia { t })?;
-        x = plant.advance(t, h, &x, &u)?;
+        eso = controller.observe(&eso, &x.q, &command, h);
+        x = plant.advance(t, h, &x, &command.torque)?;
         t += h;
     }
     Ok(())

@@ -33,31 +33,48 @@ pub struct Controller<A> {
     pub observer: EsoGains,
 }
 
+/// What a law decides at one sample: the torque, and the rigid-body acceleration the observer
+/// predicts under it (eq. 5), computed from the same M(x1), V and G, so that the step that
+/// follows needs no second evaluation of the model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Command<const N: usize> {
+    pub torque: Vector<N>,
+    pub rigid_acceleration: Vector<N>,
+}
+
 impl<A> Controller<A> {
     /// The torque at a sample from the measured position x1, the observer state there, and the
-    /// reference.
-    pub fn torque<const N: usize>(&self, eso: &EsoState<N>, x1: &Vector<N>, reference: &Reference<N>) -> Vector<N>
+    /// reference. `None` if M(x1) is not positive definite (a non-physical model).
+    pub fn command<const N: usize>(&self, eso: &EsoState<N>, x1: &Vector<N>, reference: &Reference<N>) -> Option<Command<N>>
     where
         A: Manipulator<N>,
     {
         let z1 = x1 - reference.position;
         let z2 = eso.velocity - reference.velocity;
         let m = self.arm.inertia(x1);
+        let inertia = m.cholesky()?;
+        let bias = eso.bias(&self.arm, x1);
         let v = reference.acceleration - z2 * self.tracking.kv - z1 * self.tracking.kp;
         let compensation = match self.law {
             ControlLaw::Ctc => Vector::<N>::zeros(),
             ControlLaw::CtcEso => eso.unknown_input,
             ControlLaw::Proposed => (x1 - eso.position) * self.observer.a2 + eso.unknown_input,
         };
-        m * (v - compensation) + self.arm.coriolis(x1, &eso.velocity) + self.arm.gravity(x1)
+        let torque = m * (v - compensation) + bias;
+        Some(Command { torque, rigid_acceleration: EsoState::rigid_acceleration(&inertia, &bias, &torque) })
     }
 
-    /// The observer state at the next sample, fed with the measurement and the torque applied.
-    pub fn observe<const N: usize>(&self, eso: &EsoState<N>, x1: &Vector<N>, u: &Vector<N>, h: f64) -> Option<EsoState<N>>
+    /// The torque alone.
+    pub fn torque<const N: usize>(&self, eso: &EsoState<N>, x1: &Vector<N>, reference: &Reference<N>) -> Vector<N>
     where
         A: Manipulator<N>,
     {
-        eso.euler_step(&self.arm, &self.observer, x1, u, h)
+        self.command(eso, x1, reference).map_or_else(|| Vector::<N>::repeat(f64::NAN), |c| c.torque)
+    }
+
+    /// The observer state at the next sample, after `command` was applied at x1.
+    pub fn observe<const N: usize>(&self, eso: &EsoState<N>, x1: &Vector<N>, command: &Command<N>, h: f64) -> EsoState<N> {
+        eso.euler_step_with(&self.observer, x1, &command.rigid_acceleration, h)
     }
 }
 

@@ -5,8 +5,8 @@
 //!   x̂̇2 = Σ(x1, x̂2) + M⁻¹(x1) u + a2 y + ζ̂,   Σ(x1, v) = −M⁻¹(x1) [V(x1, v) v + G(x1)]
 //!   ζ̂̇  = a3 y
 
-use super::manipulator::{Manipulator, Matrix, Vector};
-use nalgebra::Matrix3;
+use super::manipulator::{Manipulator, Vector};
+use nalgebra::{Cholesky, Const, Matrix3};
 
 /// a1 = γ1/ε, a2 = γ2/ε², a3 = γ3/ε³.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -64,28 +64,52 @@ impl<const N: usize> EsoState<N> {
         self.position.iter().chain(self.velocity.iter()).chain(self.unknown_input.iter()).all(|x| x.is_finite())
     }
 
-    /// The right-hand side of eq. 5 for the measured position x1 and the applied torque u.
-    pub fn derivative<A: Manipulator<N>>(&self, arm: &A, gains: &EsoGains, x1: &Vector<N>, u: &Vector<N>) -> Option<EsoState<N>> {
+    /// Σ(x1, x̂2) + M⁻¹(x1) u = M⁻¹(x1) [u − (V(x1, x̂2) x̂2 + G(x1))]: the acceleration the
+    /// rigid-body model predicts under the torque u, given M(x1) factorised and the bias
+    /// V(x1, x̂2) x̂2 + G(x1). Every path computes it this one way, so all agree to the bit.
+    pub fn rigid_acceleration(inertia: &Cholesky<f64, Const<N>>, bias: &Vector<N>, u: &Vector<N>) -> Vector<N> {
+        inertia.solve(&(u - bias))
+    }
+
+    /// V(x1, x̂2) x̂2 + G(x1).
+    pub fn bias<A: Manipulator<N>>(&self, arm: &A, x1: &Vector<N>) -> Vector<N> {
+        arm.coriolis(x1, &self.velocity) + arm.gravity(x1)
+    }
+
+    /// The right-hand side of eq. 5 for the measured position x1, given the rigid-body
+    /// acceleration under the applied torque.
+    pub fn derivative_with(&self, gains: &EsoGains, x1: &Vector<N>, rigid: &Vector<N>) -> EsoState<N> {
         let y = x1 - self.position;
-        let inertia: Matrix<N> = arm.inertia(x1);
-        let cholesky = inertia.cholesky()?;
-        // Σ(x1, x̂2) + M⁻¹ u = M⁻¹ [u − V(x1, x̂2) x̂2 − G(x1)]
-        let rigid = cholesky.solve(&(u - arm.coriolis(x1, &self.velocity) - arm.gravity(x1)));
-        Some(EsoState {
+        EsoState {
             position: y * gains.a1 + self.velocity,
             velocity: rigid + y * gains.a2 + self.unknown_input,
             unknown_input: y * gains.a3,
-        })
+        }
     }
 
-    /// One forward-Euler step of size h (the paper's digital observer).
-    pub fn euler_step<A: Manipulator<N>>(&self, arm: &A, gains: &EsoGains, x1: &Vector<N>, u: &Vector<N>, h: f64) -> Option<EsoState<N>> {
-        let d = self.derivative(arm, gains, x1, u)?;
-        Some(EsoState {
+    /// The right-hand side of eq. 5 for the measured position x1 and the applied torque u.
+    pub fn derivative<A: Manipulator<N>>(&self, arm: &A, gains: &EsoGains, x1: &Vector<N>, u: &Vector<N>) -> Option<EsoState<N>> {
+        let inertia = arm.inertia(x1).cholesky()?;
+        let rigid = Self::rigid_acceleration(&inertia, &self.bias(arm, x1), u);
+        Some(self.derivative_with(gains, x1, &rigid))
+    }
+
+    /// One forward-Euler step of size h (the paper's digital observer), given the rigid-body
+    /// acceleration under the applied torque.
+    pub fn euler_step_with(&self, gains: &EsoGains, x1: &Vector<N>, rigid: &Vector<N>, h: f64) -> EsoState<N> {
+        let d = self.derivative_with(gains, x1, rigid);
+        EsoState {
             position: self.position + d.position * h,
             velocity: self.velocity + d.velocity * h,
             unknown_input: self.unknown_input + d.unknown_input * h,
-        })
+        }
+    }
+
+    /// One forward-Euler step of size h under the applied torque u.
+    pub fn euler_step<A: Manipulator<N>>(&self, arm: &A, gains: &EsoGains, x1: &Vector<N>, u: &Vector<N>, h: f64) -> Option<EsoState<N>> {
+        let inertia = arm.inertia(x1).cholesky()?;
+        let rigid = Self::rigid_acceleration(&inertia, &self.bias(arm, x1), u);
+        Some(self.euler_step_with(gains, x1, &rigid, h))
     }
 }
 

@@ -6,6 +6,7 @@ use super::instance::{Failure, Instance, Outcome, Slave};
 use super::logger::{Category, Logger};
 use super::state::{Function, State};
 use crate::models::controller::ArmController;
+use crate::models::pass_through::PassThrough;
 use crate::models::plant::ArmPlant;
 use crate::models::Model;
 use fmi_sys::fmi2::*;
@@ -120,6 +121,7 @@ fn instantiate_model(guid: &str, logger: Logger) -> Option<Component> {
     match guid {
         g if g == ArmController::DESCRIPTION.guid => Some(Box::new(Instance::<ArmController>::new(logger))),
         g if g == ArmPlant::DESCRIPTION.guid => Some(Box::new(Instance::<ArmPlant>::new(logger))),
+        g if g == PassThrough::DESCRIPTION.guid => Some(Box::new(Instance::<PassThrough>::new(logger))),
         _ => None,
     }
 }

@@ -30,6 +30,9 @@ const OK: Outcome = Ok(fmi2Status_fmi2OK);
 /// Relative tolerance for comparing communication points, for the rounding of t + h.
 const TIME_TOLERANCE: f64 = 1e-9;
 
+/// Sets of at most this many inputs between steps are written in place (see `set_inputs_in_place`).
+const IN_PLACE: usize = 8;
+
 fn same_time(a: f64, b: f64) -> bool {
     (a - b).abs() <= TIME_TOLERANCE * a.abs().max(b.abs()).max(1.0)
 }
@@ -124,48 +127,118 @@ impl<M: Model> Instance<M> {
     }
 
     fn get<T: Copy>(&mut self, vr: &[u32], out: &mut [T], access: Kind, read: impl Fn(&M::Store, usize) -> T) -> Outcome {
-        for &r in vr {
-            Self::lookup_kind(r, access)?;
-        }
         self.refresh_outputs();
+        // On a refused reference the values already written are undefined, as the standard allows.
         for (o, &r) in out.iter_mut().zip(vr) {
-            *o = read(&self.sim.store, Self::lookup(r)?.slot);
+            *o = read(&self.sim.store, Self::lookup_kind(r, access)?.slot);
         }
         OK
     }
 
-    /// Checks that `v` may be set now to `value` (given as f64 for the range check).
+    /// Checks that `v` may be set now to `value` (given as f64 for the range check). Messages are
+    /// built only on refusal: an accepted set allocates nothing.
     fn check_settable(&self, v: &Variable, value: f64) -> Result<(), Failure> {
-        let who = format!("{} (value reference {})", v.name, v.value_reference);
+        let refuse = |why: String| Err(Failure::error(format!("{} (value reference {}){why}", v.name, v.value_reference)));
         match v.causality {
             Causality::Output | Causality::CalculatedParameter => {
-                return Err(Failure::error(format!("cannot set {who}: it is computed by the FMU ({:?})", v.causality)))
+                return Err(Failure::error(format!(
+                    "cannot set {} (value reference {}): it is computed by the FMU ({:?})",
+                    v.name, v.value_reference, v.causality
+                )))
             }
             Causality::Parameter
                 if v.variability == Variability::Fixed
                     && !matches!(self.sim.state, State::Instantiated | State::InitializationMode) =>
             {
                 return Err(Failure::error(format!(
-                    "cannot set {who}: a fixed parameter cannot change after initialisation (reset the instance to change it)"
+                    "cannot set {} (value reference {}): a fixed parameter cannot change after initialisation (reset the instance to change it)",
+                    v.name, v.value_reference
                 )))
             }
             _ => {}
         }
         if !value.is_finite() {
-            return Err(Failure::error(format!("{who} = {value} is not a finite number")));
+            return refuse(format!(" = {value} is not a finite number"));
         }
         if value < v.min || value > v.max {
-            return Err(Failure::error(format!("{who} = {value} lies outside its declared range [{}, {}]", v.min, v.max)));
+            return refuse(format!(" = {value} lies outside its declared range [{}, {}]", v.min, v.max));
         }
         if !v.items.is_empty() && !v.items.contains(&(value as i32)) {
-            return Err(Failure::error(format!("{who} = {value} is not one of its enumeration values {:?}", v.items)));
+            return refuse(format!(" = {value} is not one of its enumeration values {:?}", v.items));
         }
         Ok(())
     }
 
+    /// The hot path of a master loop, a few inputs set between steps: written in place, with
+    /// their old values kept to roll back, so that a refused call still stores nothing. `None`
+    /// when the set holds anything but inputs (the general path then handles it).
+    fn set_inputs_in_place<T: Copy>(
+        &mut self,
+        vr: &[u32],
+        values: &[T],
+        access: Kind,
+        as_f64: &impl Fn(T) -> f64,
+        read: &impl Fn(&M::Store, usize) -> T,
+        write: &impl Fn(&mut M::Store, usize, T),
+    ) -> Option<Outcome> {
+        let mut slots = [0usize; IN_PLACE];
+        let mut feeds_through = false;
+        for (i, (&r, &value)) in vr.iter().zip(values).enumerate() {
+            let v = match Self::lookup_kind(r, access) {
+                Ok(v) => v,
+                Err(e) => return Some(Err(e)),
+            };
+            if v.causality != Causality::Input {
+                return None;
+            }
+            if let Err(e) = self.check_settable(v, as_f64(value)) {
+                return Some(Err(e));
+            }
+            slots[i] = v.slot;
+            feeds_through |= v.feeds_through;
+        }
+        let sim = &mut self.sim;
+        let mut old = [None; IN_PLACE];
+        for (i, &value) in values.iter().enumerate().take(vr.len()) {
+            old[i] = Some(read(&sim.store, slots[i]));
+            write(&mut sim.store, slots[i], value);
+        }
+        if !feeds_through {
+            return Some(OK);
+        }
+        sim.model.update_outputs(&mut sim.store, sim.time);
+        sim.outputs_stale = false;
+        // Inputs are finite already, so any non-finite Real is an output.
+        if let Some(v) = sim.store.real().iter().any(|x| !x.is_finite()).then(|| {
+            M::DESCRIPTION.variables.iter().find(|v| v.kind == Kind::Real && !sim.store.real()[v.slot].is_finite())
+        }).flatten() {
+            let message = format!("rejected: with these values the output {} would be {}", v.name, sim.store.real()[v.slot]);
+            // Undo in reverse, so that a reference listed twice gets its first old value back.
+            for i in (0..vr.len()).rev() {
+                write(&mut sim.store, slots[i], old[i].expect("saved above"));
+            }
+            sim.outputs_stale = true;
+            return Some(Err(Failure::error(message)));
+        }
+        Some(OK)
+    }
+
     /// Sets all values on a copy of the store, lets the model check the result, and commits it
     /// only if everything was accepted: a rejected call stores nothing.
-    fn set<T: Copy>(&mut self, vr: &[u32], values: &[T], access: Kind, as_f64: impl Fn(T) -> f64, write: impl Fn(&mut M::Store, usize, T)) -> Outcome {
+    fn set<T: Copy>(
+        &mut self,
+        vr: &[u32],
+        values: &[T],
+        access: Kind,
+        as_f64: impl Fn(T) -> f64,
+        read: impl Fn(&M::Store, usize) -> T,
+        write: impl Fn(&mut M::Store, usize, T),
+    ) -> Outcome {
+        if self.sim.state == State::StepComplete && vr.len() <= IN_PLACE {
+            if let Some(outcome) = self.set_inputs_in_place(vr, values, access, &as_f64, &read, &write) {
+                return outcome;
+            }
+        }
         let mut tentative = self.sim.store.clone();
         let (mut retune, mut feeds_through) = (false, false);
         for (&r, &value) in vr.iter().zip(values) {
@@ -196,9 +269,9 @@ impl<M: Model> Instance<M> {
         let computed = (retune || feeds_through) && matches!(sim.state, State::InitializationMode | State::StepComplete);
         if computed {
             model.as_ref().unwrap_or(&sim.model).update_outputs(&mut tentative, sim.time);
-            if let Some(v) = M::DESCRIPTION.variables.iter().find(|v| {
-                v.kind == Kind::Real && v.causality == Causality::Output && !tentative.real()[v.slot].is_finite()
-            }) {
+            // Inputs and parameters are finite already, so any non-finite Real is an output.
+            if tentative.real().iter().any(|x| !x.is_finite()) {
+                let v = M::DESCRIPTION.variables.iter().find(|v| v.kind == Kind::Real && !tentative.real()[v.slot].is_finite()).expect("a non-finite Real");
                 return Err(Failure::error(format!(
                     "rejected: with these values the output {} would be {}",
                     v.name,
@@ -285,14 +358,14 @@ impl<M: Model> Slave for Instance<M> {
         self.get(vr, out, Kind::Boolean, |s, slot| s.boolean()[slot] as i32)
     }
     fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Outcome {
-        self.set(vr, values, Kind::Real, |x| x, |s, slot, x| s.real_mut()[slot] = x)
+        self.set(vr, values, Kind::Real, |x| x, |s, slot| s.real()[slot], |s, slot, x| s.real_mut()[slot] = x)
     }
     fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Outcome {
-        self.set(vr, values, Kind::Integer, |x| x as f64, |s, slot, x| s.integer_mut()[slot] = x)
+        self.set(vr, values, Kind::Integer, |x| x as f64, |s, slot| s.integer()[slot], |s, slot, x| s.integer_mut()[slot] = x)
     }
     fn set_boolean(&mut self, vr: &[u32], values: &[i32]) -> Outcome {
         // C truth: any non-zero fmi2Boolean is fmi2True.
-        self.set(vr, values, Kind::Boolean, |_| 0.0, |s, slot, x| s.boolean_mut()[slot] = x != 0)
+        self.set(vr, values, Kind::Boolean, |_| 0.0, |s, slot| s.boolean()[slot] as i32, |s, slot, x| s.boolean_mut()[slot] = x != 0)
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Outcome {

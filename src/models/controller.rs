@@ -3,11 +3,12 @@
 
 use super::{Model, StepRefusal};
 use crate::core::arm2::TwoLinkArm;
-use crate::core::control::{ControlLaw, Controller, TrackingGains};
+use crate::core::control::{Command, ControlLaw, Controller, TrackingGains};
 use crate::core::eso::{EsoGains, EsoState};
 use crate::core::trajectory::{PaperTrajectory, Reference, Trajectory};
 use crate::core::Vector;
 use crate::models::description::*;
+use std::cell::Cell;
 
 pub mod variables {
     use crate::models::description::*;
@@ -24,6 +25,9 @@ pub struct ArmController {
     /// The largest step the forward-Euler observer takes stably with these gains.
     step_limit: f64,
     eso: EsoState<2>,
+    /// The command behind the current outputs, keyed by the time and measurement it was made
+    /// for, so that the step after a read does not evaluate the model a second time.
+    last: Cell<Option<(f64, Vector<2>, Command<2>)>>,
 }
 
 fn pair(store: &Store, slots: [usize; 2]) -> Vector<2> {
@@ -63,7 +67,13 @@ impl ArmController {
 
     fn from_parts(store: &Store, eso: EsoState<2>) -> Result<Self, String> {
         let (core, step_limit) = configure(store)?;
-        Ok(ArmController { core, external_reference: store.integer[integer::REFERENCE] != PAPER_REFERENCE, step_limit, eso })
+        Ok(ArmController {
+            core,
+            external_reference: store.integer[integer::REFERENCE] != PAPER_REFERENCE,
+            step_limit,
+            eso,
+            last: Cell::new(None),
+        })
     }
 }
 
@@ -83,12 +93,16 @@ impl Model for ArmController {
 
     fn retune(&mut self, store: &Store) {
         *self = Self::from_parts(store, self.eso).expect("the FMI layer only passes checked values");
+        self.last.set(None);
     }
 
     fn update_outputs(&self, store: &mut Store, time: f64) {
         let q = pair(store, real::Q);
         let reference = self.reference(store, time);
-        let tau = self.core.torque(&self.eso, &q, &reference);
+        let command = self.core.command(&self.eso, &q, &reference);
+        // M(x1) is positive definite for every checked model; NaN would be refused by the layer.
+        let tau = command.map_or_else(|| Vector::<2>::repeat(f64::NAN), |c| c.torque);
+        self.last.set(command.map(|c| (time, q, c)));
         let e = q - reference.position;
         let outputs = [
             (real::TAU, tau),
@@ -115,8 +129,13 @@ impl Model for ArmController {
         let q = pair(store, real::Q);
         // The torque held over this step is the one the outputs hold at this point (eq. 16).
         let u = pair(store, real::TAU);
-        match self.core.observe(&self.eso, &q, &u, h) {
+        let next = match self.last.get() {
+            Some((t, x1, command)) if t == time && x1 == q && command.torque == u => Some(self.core.observe(&self.eso, &q, &command, h)),
+            _ => self.eso.euler_step(&self.core.arm, &self.core.observer, &q, &u, h),
+        };
+        match next {
             Some(next) if next.is_finite() && u.iter().all(|x| x.is_finite()) => {
+                self.last.set(None);
                 self.eso = next;
                 Ok(())
             }

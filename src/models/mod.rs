@@ -3,6 +3,7 @@
 
 pub mod controller;
 pub mod description;
+pub mod pass_through;
 pub mod plant;
 
 use description::{ModelDescription, ValueStore};

@@ -14,8 +14,11 @@ pub mod variables {
 }
 use variables::{boolean, integer, real, Store};
 
-/// Largest RK4 substep: 10 substeps per 1 ms communication step.
-pub const MAX_SUBSTEP: f64 = 1e-4;
+/// Largest RK4 substep. Chosen by measurement (examples/integrator_study.rs, bench/RESULTS.md):
+/// one RK4 step per 1 ms keeps the case-2 closed loop within 1e-12 rad of an 800-substep
+/// reference, far below the 1e-9 rad target, at a tenth of the cost of ten substeps; longer
+/// communication steps are split into 1 ms substeps.
+pub const MAX_SUBSTEP: f64 = 1e-3;
 
 type PaperPlant = Plant<2, TwoLinkArm, PaperUncertainty>;
 

@@ -1,0 +1,40 @@
+//! The PassThrough FMU: y[i] = u[(i − 1) mod 2 + 1]. It does no work, so a master that drives two
+//! of them in the arm loop's call pattern measures its own overhead (bench/closed_loop.py).
+
+use super::{Model, StepRefusal};
+use crate::models::description::*;
+
+pub mod variables {
+    use crate::models::description::*;
+    include!(concat!(env!("OUT_DIR"), "/PassThrough_variables.rs"));
+}
+use variables::{real, Store};
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct PassThrough;
+
+impl Model for PassThrough {
+    type Store = Store;
+    const DESCRIPTION: &'static ModelDescription = &variables::DESCRIPTION;
+    const STATE_LEN: usize = 0;
+
+    fn check(_: &Store) -> Result<(), String> {
+        Ok(())
+    }
+    fn initial(_: &Store, _: f64) -> Self {
+        PassThrough
+    }
+    fn retune(&mut self, _: &Store) {}
+    fn update_outputs(&self, store: &mut Store, _: f64) {
+        for (k, &slot) in real::Y.iter().enumerate() {
+            store.real[slot] = store.real[real::U[k % 2]];
+        }
+    }
+    fn do_step(&mut self, _: &Store, _: f64, _: f64) -> Result<(), StepRefusal> {
+        Ok(())
+    }
+    fn save_state(&self, _: &mut [f64]) {}
+    fn restore_state(_: &Store, _: &[f64]) -> Result<Self, String> {
+        Ok(PassThrough)
+    }
+}

@@ -1,0 +1,87 @@
+//! No heap allocation inside fmi2DoStep, fmi2GetReal or fmi2SetReal, counted by a global
+//! allocator over 10 000 cycles of each FMU; and no memory growth over a million steps.
+
+mod common;
+use common::*;
+use ftc_fmu::fmi2::*;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+use std::sync::atomic::{AtomicIsize, AtomicUsize, Ordering};
+
+struct Counting;
+
+thread_local!(static COUNTING: Cell<bool> = const { Cell::new(false) });
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+static LIVE_BYTES: AtomicIsize = AtomicIsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        if COUNTING.with(Cell::get) {
+            ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        }
+        LIVE_BYTES.fetch_add(layout.size() as isize, Ordering::Relaxed);
+        System.alloc(layout)
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        LIVE_BYTES.fetch_sub(layout.size() as isize, Ordering::Relaxed);
+        System.dealloc(ptr, layout)
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+/// Allocations made by this thread while running `f`.
+fn allocations_in(f: impl FnOnce()) -> usize {
+    let before = ALLOCATIONS.load(Ordering::Relaxed);
+    COUNTING.with(|c| c.set(true));
+    f();
+    COUNTING.with(|c| c.set(false));
+    ALLOCATIONS.load(Ordering::Relaxed) - before
+}
+
+fn vrs(which: Which, names: &[&str]) -> Vec<u32> {
+    names.iter().map(|n| which.vr(n)).collect()
+}
+
+/// One cycle of the paper's loop through the raw C calls (no helper that could allocate).
+unsafe fn cycle(controller: &Fmu, plant: &Fmu, v: &[Vec<u32>; 4], t: f64) {
+    let (mut q, mut tau) = ([0.0; 2], [0.0; 2]);
+    assert_eq!(fmi2GetReal(plant.c, v[0].as_ptr(), 2, q.as_mut_ptr()), OK);
+    assert_eq!(fmi2SetReal(controller.c, v[1].as_ptr(), 2, q.as_ptr()), OK);
+    assert_eq!(fmi2GetReal(controller.c, v[2].as_ptr(), 2, tau.as_mut_ptr()), OK);
+    assert_eq!(fmi2SetReal(plant.c, v[3].as_ptr(), 2, tau.as_ptr()), OK);
+    assert_eq!(fmi2DoStep(controller.c, t, 1e-3, 1), OK);
+    assert_eq!(fmi2DoStep(plant.c, t, 1e-3, 1), OK);
+}
+
+#[test]
+fn stepping_allocates_nothing_and_memory_does_not_grow() {
+    let live_before = LIVE_BYTES.load(Ordering::Relaxed);
+    let controller = Fmu::ready(Which::Controller, "alloc-controller");
+    let plant = Fmu::ready(Which::Plant, "alloc-plant");
+    let per_pair = LIVE_BYTES.load(Ordering::Relaxed) - live_before;
+    println!("heap per instance pair (controller + plant, incl. the test's callbacks): {per_pair} bytes");
+    let v = [
+        vrs(Which::Plant, &["q[1]", "q[2]"]),
+        vrs(Which::Controller, &["q[1]", "q[2]"]),
+        vrs(Which::Controller, &["tau[1]", "tau[2]"]),
+        vrs(Which::Plant, &["tau[1]", "tau[2]"]),
+    ];
+    let mut t = 0.0;
+    let n = allocations_in(|| {
+        for _ in 0..10_000 {
+            unsafe { cycle(&controller, &plant, &v, t) };
+            t += 1e-3;
+        }
+    });
+    assert_eq!(n, 0, "{n} heap allocations in 10 000 cycles of fmi2GetReal/fmi2SetReal/fmi2DoStep");
+
+    // A million steps leave the heap exactly as it was.
+    let live = LIVE_BYTES.load(Ordering::Relaxed);
+    for _ in 0..1_000_000 - 10_000 {
+        unsafe { cycle(&controller, &plant, &v, t) };
+        t += 1e-3;
+    }
+    assert_eq!(LIVE_BYTES.load(Ordering::Relaxed), live, "the heap grew over a million steps");
+}
