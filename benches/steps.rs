@@ -7,7 +7,7 @@ use fmi_sys::fmi2::logger::callback_logger_handler;
 use fmi_sys::fmi2::*;
 use ftc_fmu::core::arm2::TwoLinkArm;
 use ftc_fmu::core::closed_loop;
-use ftc_fmu::core::control::{ControlLaw, Controller, TrackingGains};
+use ftc_fmu::core::control::{ControlLaw, Controller, LowPass, TrackingGains};
 use ftc_fmu::core::eso::{EsoGains, EsoState};
 use ftc_fmu::core::plant::{ArmState, Plant};
 use ftc_fmu::core::trajectory::{PaperTrajectory, Trajectory};
@@ -21,12 +21,14 @@ use std::ffi::CString;
 
 const H: f64 = 1e-3;
 
-fn controller_core() -> Controller<TwoLinkArm> {
+fn controller_core() -> Controller<2, TwoLinkArm> {
     Controller {
         arm: TwoLinkArm::PAPER,
         law: ControlLaw::Proposed,
         tracking: TrackingGains { kp: 500.0, kv: 200.0 },
         observer: EsoGains::from_gammas([8.0, 28.0, 7.0], 0.01).unwrap(),
+        filter_time_constant: 0.0,
+        torque_limit: None,
     }
 }
 
@@ -90,7 +92,7 @@ fn controller(c: &mut Criterion) {
         b.iter(|| {
             let q = measurements.at(k);
             k += 1;
-            let command = core.command(&eso, &q, &PaperTrajectory.at(t)).unwrap();
+            let command = core.command(&eso, &q, &PaperTrajectory.at(t), &LowPass::start()).unwrap();
             eso = core.observe(&eso, &q, black_box(&command), H);
             t += H;
             black_box(&eso);

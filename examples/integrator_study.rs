@@ -24,6 +24,8 @@ fn run(substeps: usize, repeats: usize) -> (Vec<Vector<2>>, f64) {
         law: ControlLaw::Proposed,
         tracking: TrackingGains { kp: 500.0, kv: 200.0 },
         observer: EsoGains::from_gammas([8.0, 28.0, 7.0], 0.01).unwrap(),
+        filter_time_constant: 0.0,
+        torque_limit: None,
     };
     let mut times = Vec::new();
     let mut q = Vec::new();

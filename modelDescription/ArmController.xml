@@ -41,6 +41,8 @@
     <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
     <Unit name="1/s"><BaseUnit s="-1"/></Unit>
     <Unit name="1/s2"><BaseUnit s="-2"/></Unit>
+    <Unit name="1/s3"><BaseUnit s="-3"/></Unit>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
   </UnitDefinitions>
 
   <TypeDefinitions>
@@ -55,6 +57,18 @@
       <Enumeration>
         <Item name="paper" value="1" description="The paper's built-in desired trajectory xd(t)"/>
         <Item name="external" value="2" description="The inputs q_ref, qdot_ref, qddot_ref"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ObserverForm" description="How the observer gains a1, a2, a3 are set">
+      <Enumeration>
+        <Item name="paper" value="1" description="a_i = gamma_i / epsilon^i (eq. 5)"/>
+        <Item name="bandwidth" value="2" description="a1 = 3 omega_o, a2 = 3 omega_o^2, a3 = omega_o^3: all observer poles at -omega_o"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="GainForm" description="How the tracking gains kp, kv are set">
+      <Enumeration>
+        <Item name="paper" value="1" description="kp and kv as given"/>
+        <Item name="bandwidth" value="2" description="kp = omega_c^2, kv = 2 omega_c: a critically damped double pole at -omega_c"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -108,6 +122,20 @@
     <!-- 35 --><ScalarVariable name="g" valueReference="35" causality="parameter" variability="fixed" description="Nominal gravitational acceleration"><Real unit="m/s2" min="0" start="9.81"/></ScalarVariable>
     <!-- 36 --><ScalarVariable name="law" valueReference="36" causality="parameter" variability="tunable" description="Control law: CTC (1), CTC_ESO (2) or Proposed (3)"><Enumeration declaredType="ControlLaw" start="3"/></ScalarVariable>
     <!-- 37 --><ScalarVariable name="reference" valueReference="37" causality="parameter" variability="fixed" description="Reference source: the paper's trajectory (1) or the external inputs (2)"><Enumeration declaredType="ReferenceSource" start="1"/></ScalarVariable>
+    <!-- 38 --><ScalarVariable name="observer_form" valueReference="38" causality="parameter" variability="tunable" description="Observer gains: paper (1, from gamma and epsilon) or bandwidth (2, all poles at -omega_o)"><Enumeration declaredType="ObserverForm" start="1"/></ScalarVariable>
+    <!-- 39 --><ScalarVariable name="omega_o" valueReference="39" causality="parameter" variability="tunable" description="Observer bandwidth, used when observer_form = bandwidth"><Real unit="rad/s" min="0" start="150"/></ScalarVariable>
+    <!-- 40 --><ScalarVariable name="gain_form" valueReference="40" causality="parameter" variability="tunable" description="Tracking gains: paper (1, kp and kv) or bandwidth (2, kp = omega_c^2, kv = 2 omega_c)"><Enumeration declaredType="GainForm" start="1"/></ScalarVariable>
+    <!-- 41 --><ScalarVariable name="omega_c" valueReference="41" causality="parameter" variability="tunable" description="Tracking bandwidth, used when gain_form = bandwidth"><Real unit="rad/s" min="0" start="70"/></ScalarVariable>
+    <!-- 42 --><ScalarVariable name="tau_f" valueReference="42" causality="parameter" variability="tunable" description="Time constant of a first-order low-pass on the proposed law's a2 (q - q_hat) term (0 = no filter)"><Real unit="s" min="0" start="0"/></ScalarVariable>
+    <!-- 43 --><ScalarVariable name="saturate" valueReference="43" causality="parameter" variability="tunable" description="Clip the commanded torque to [-tau_max, tau_max]; the observer is fed the clipped torque"><Boolean start="false"/></ScalarVariable>
+    <!-- 44 --><ScalarVariable name="tau_max[1]" valueReference="44" causality="parameter" variability="tunable" description="Torque limit of joint 1 (when saturate)"><Real unit="N.m" min="0" start="150"/></ScalarVariable>
+    <!-- 45 --><ScalarVariable name="tau_max[2]" valueReference="45" causality="parameter" variability="tunable" description="Torque limit of joint 2 (when saturate)"><Real unit="N.m" min="0" start="150"/></ScalarVariable>
+    <!-- 46 --><ScalarVariable name="ramp_time" valueReference="46" causality="parameter" variability="fixed" description="The built-in reference blends from the q measured when initialisation ends into the paper's trajectory over this time, with continuous position, velocity and acceleration (0 = no blend)"><Real unit="s" min="0" start="0"/></ScalarVariable>
+    <!-- 47 --><ScalarVariable name="eso_gain[1]" valueReference="47" causality="calculatedParameter" variability="tunable" initial="calculated" description="Observer gain a1 in effect"><Real unit="1/s"/></ScalarVariable>
+    <!-- 48 --><ScalarVariable name="eso_gain[2]" valueReference="48" causality="calculatedParameter" variability="tunable" initial="calculated" description="Observer gain a2 in effect"><Real unit="1/s2"/></ScalarVariable>
+    <!-- 49 --><ScalarVariable name="eso_gain[3]" valueReference="49" causality="calculatedParameter" variability="tunable" initial="calculated" description="Observer gain a3 in effect"><Real unit="1/s3"/></ScalarVariable>
+    <!-- 50 --><ScalarVariable name="kp_used" valueReference="50" causality="calculatedParameter" variability="tunable" initial="calculated" description="Proportional gain in effect"><Real unit="1/s2"/></ScalarVariable>
+    <!-- 51 --><ScalarVariable name="kv_used" valueReference="51" causality="calculatedParameter" variability="tunable" initial="calculated" description="Velocity gain in effect"><Real unit="1/s"/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -140,6 +168,11 @@
       <Unknown index="18"/>
       <Unknown index="19"/>
       <Unknown index="20"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

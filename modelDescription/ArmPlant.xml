@@ -66,8 +66,8 @@
   <ModelVariables>
     <!-- 1 --><ScalarVariable name="tau[1]" valueReference="1" causality="input" variability="continuous" description="Torque applied at joint 1, held over the step"><Real unit="N.m" start="0"/></ScalarVariable>
     <!-- 2 --><ScalarVariable name="tau[2]" valueReference="2" causality="input" variability="continuous" description="Torque applied at joint 2, held over the step"><Real unit="N.m" start="0"/></ScalarVariable>
-    <!-- 3 --><ScalarVariable name="q[1]" valueReference="3" causality="output" variability="continuous" initial="calculated" description="Position of joint 1"><Real unit="rad"/></ScalarVariable>
-    <!-- 4 --><ScalarVariable name="q[2]" valueReference="4" causality="output" variability="continuous" initial="calculated" description="Position of joint 2"><Real unit="rad"/></ScalarVariable>
+    <!-- 3 --><ScalarVariable name="q[1]" valueReference="3" causality="output" variability="continuous" initial="calculated" description="Measured position of joint 1: the true position with the sensor's noise and quantisation (none by default)"><Real unit="rad"/></ScalarVariable>
+    <!-- 4 --><ScalarVariable name="q[2]" valueReference="4" causality="output" variability="continuous" initial="calculated" description="Measured position of joint 2: the true position with the sensor's noise and quantisation (none by default)"><Real unit="rad"/></ScalarVariable>
     <!-- 5 --><ScalarVariable name="qdot[1]" valueReference="5" causality="output" variability="continuous" initial="calculated" description="True velocity of joint 1 (not available to a velocity-free controller)"><Real unit="rad/s"/></ScalarVariable>
     <!-- 6 --><ScalarVariable name="qdot[2]" valueReference="6" causality="output" variability="continuous" initial="calculated" description="True velocity of joint 2 (not available to a velocity-free controller)"><Real unit="rad/s"/></ScalarVariable>
     <!-- 7 --><ScalarVariable name="zeta[1]" valueReference="7" causality="output" variability="continuous" initial="calculated" description="True lumped unknown input D + Phi acting on the acceleration of joint 1, D = -M^-1 (Fr + tau_d); compare with the controller's zeta_hat[1]"><Real unit="rad/s2"/></ScalarVariable>
@@ -102,6 +102,16 @@
     <!-- 36 --><ScalarVariable name="abrupt.theta[2]" valueReference="36" causality="parameter" variability="fixed" description="Size Theta of the abrupt fault on joint 2 (sign fitted to Table 2)"><Real unit="rad/s2" start="-9"/></ScalarVariable>
     <!-- 37 --><ScalarVariable name="fault_scale[1]" valueReference="37" causality="parameter" variability="fixed" description="Multiplier on the fault function Theta of joint 1; -1 flips the fitted signs"><Real start="1"/></ScalarVariable>
     <!-- 38 --><ScalarVariable name="fault_scale[2]" valueReference="38" causality="parameter" variability="fixed" description="Multiplier on the fault function Theta of joint 2; -1 flips the fitted signs"><Real start="1"/></ScalarVariable>
+    <!-- 39 --><ScalarVariable name="q_true[1]" valueReference="39" causality="output" variability="continuous" initial="calculated" description="True position of joint 1 (q[1] is what the sensor reports)"><Real unit="rad"/></ScalarVariable>
+    <!-- 40 --><ScalarVariable name="q_true[2]" valueReference="40" causality="output" variability="continuous" initial="calculated" description="True position of joint 2 (q[2] is what the sensor reports)"><Real unit="rad"/></ScalarVariable>
+    <!-- 41 --><ScalarVariable name="sensor.noise_std[1]" valueReference="41" causality="parameter" variability="fixed" description="Standard deviation of the white Gaussian noise on the measured position of joint 1 (one draw per communication point)"><Real unit="rad" min="0" start="0"/></ScalarVariable>
+    <!-- 42 --><ScalarVariable name="sensor.noise_std[2]" valueReference="42" causality="parameter" variability="fixed" description="Standard deviation of the white Gaussian noise on the measured position of joint 2 (one draw per communication point)"><Real unit="rad" min="0" start="0"/></ScalarVariable>
+    <!-- 43 --><ScalarVariable name="sensor.seed" valueReference="43" causality="parameter" variability="fixed" description="Seed of the sensor noise generator (ChaCha8): equal seeds give equal noise sequences"><Integer start="1"/></ScalarVariable>
+    <!-- 44 --><ScalarVariable name="sensor.resolution[1]" valueReference="44" causality="parameter" variability="fixed" description="Encoder resolution of joint 1: the measured position is rounded to a multiple of it after the noise (0 = ideal)"><Real unit="rad" min="0" start="0"/></ScalarVariable>
+    <!-- 45 --><ScalarVariable name="sensor.resolution[2]" valueReference="45" causality="parameter" variability="fixed" description="Encoder resolution of joint 2: the measured position is rounded to a multiple of it after the noise (0 = ideal)"><Real unit="rad" min="0" start="0"/></ScalarVariable>
+    <!-- 46 --><ScalarVariable name="actuator.saturate" valueReference="46" causality="parameter" variability="fixed" description="The actuators clip the torque input to [-actuator.tau_max, actuator.tau_max]"><Boolean start="false"/></ScalarVariable>
+    <!-- 47 --><ScalarVariable name="actuator.tau_max[1]" valueReference="47" causality="parameter" variability="fixed" description="Torque limit of the actuator of joint 1 (when actuator.saturate)"><Real unit="N.m" min="0" start="150"/></ScalarVariable>
+    <!-- 48 --><ScalarVariable name="actuator.tau_max[2]" valueReference="48" causality="parameter" variability="fixed" description="Torque limit of the actuator of joint 2 (when actuator.saturate)"><Real unit="N.m" min="0" start="150"/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -115,6 +125,8 @@
       <Unknown index="8" dependencies=""/>
       <Unknown index="9" dependencies=""/>
       <Unknown index="10" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="3"/>
@@ -125,6 +137,8 @@
       <Unknown index="8"/>
       <Unknown index="9"/>
       <Unknown index="10"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

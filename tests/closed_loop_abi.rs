@@ -37,6 +37,8 @@ fn fmus_through_the_c_abi_equal_the_core_loop_bit_for_bit() {
             law,
             tracking: TrackingGains { kp: 500.0, kv: 200.0 },
             observer: EsoGains::from_gammas([8.0, 28.0, 7.0], 0.01).unwrap(),
+            filter_time_constant: 0.0,
+            torque_limit: None,
         };
         let start = ArmState { q: Vector::<2>::zeros(), qdot: Vector::<2>::zeros() };
         let mut via_core = Vec::new();

@@ -1,6 +1,7 @@
 //! `cargo run --release --bin package`: writes target/fmu/ArmController.fmu and
 //! target/fmu/ArmPlant.fmu, each holding its modelDescription.xml, the shared library under
-//! binaries/linux64/<modelIdentifier>.so and documentation/index.html.
+//! binaries/linux64/<modelIdentifier>.so and documentation/index.html; the controller also
+//! carries the tuning presets under resources/presets/.
 
 use ftc_fmu::models::controller::ArmController;
 use ftc_fmu::models::description::{Causality, Kind, ModelDescription};
@@ -92,7 +93,21 @@ fn documentation(d: &ModelDescription) -> String {
     )
 }
 
-fn write_fmu(d: &ModelDescription, library: &Path, out_dir: &Path) -> Result<PathBuf, Box<dyn std::error::Error>> {
+/// The SSP parameter sets in presets/, shipped in the controller FMU's resources/presets/.
+fn presets() -> Result<Vec<(String, Vec<u8>)>, Box<dyn std::error::Error>> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("presets");
+    let mut files = Vec::new();
+    for entry in std::fs::read_dir(dir)? {
+        let path = entry?.path();
+        if path.extension().is_some_and(|e| e == "ssv") {
+            files.push((path.file_name().unwrap().to_string_lossy().into_owned(), std::fs::read(&path)?));
+        }
+    }
+    files.sort();
+    Ok(files)
+}
+
+fn write_fmu(d: &ModelDescription, library: &Path, out_dir: &Path, resources: &[(String, Vec<u8>)]) -> Result<PathBuf, Box<dyn std::error::Error>> {
     let path = out_dir.join(format!("{}.fmu", d.model_identifier));
     let mut zip = zip::ZipWriter::new(std::fs::File::create(&path)?);
     // A fixed timestamp keeps the archive reproducible.
@@ -105,6 +120,10 @@ fn write_fmu(d: &ModelDescription, library: &Path, out_dir: &Path) -> Result<Pat
     zip.write_all(&std::fs::read(library)?)?;
     zip.start_file("documentation/index.html", options)?;
     zip.write_all(documentation(d).as_bytes())?;
+    for (name, bytes) in resources {
+        zip.start_file(format!("resources/{name}"), options)?;
+        zip.write_all(bytes)?;
+    }
     zip.finish()?;
     Ok(path)
 }
@@ -126,13 +145,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let library = profile_dir.join("libftc_fmu.so");
     let out_dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target").join("fmu");
     std::fs::create_dir_all(&out_dir)?;
-    for d in [ArmController::DESCRIPTION, ArmPlant::DESCRIPTION] {
-        let path = write_fmu(d, &library, &out_dir)?;
-        println!("wrote {}", path.display());
-    }
+    let presets: Vec<_> = presets()?.into_iter().map(|(name, bytes)| (format!("presets/{name}"), bytes)).collect();
+    println!("wrote {}", write_fmu(ArmController::DESCRIPTION, &library, &out_dir, &presets)?.display());
+    println!("wrote {}", write_fmu(ArmPlant::DESCRIPTION, &library, &out_dir, &[])?.display());
     // The benchmarks' do-nothing FMU, kept apart from the two that users take.
     let bench_dir = out_dir.join("bench");
     std::fs::create_dir_all(&bench_dir)?;
-    println!("wrote {}", write_fmu(PassThrough::DESCRIPTION, &library, &bench_dir)?.display());
+    println!("wrote {}", write_fmu(PassThrough::DESCRIPTION, &library, &bench_dir, &[])?.display());
     Ok(())
 }

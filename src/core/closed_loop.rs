@@ -2,7 +2,7 @@
 //! are computed"): at each sample t_k read q(t_k), compute u_k, hold it over [t_k, t_k+1),
 //! advance the observer by one forward-Euler step and the plant accurately.
 
-use super::control::Controller;
+use super::control::{Controller, LowPass};
 use super::eso::EsoState;
 use super::manipulator::{Manipulator, Vector};
 use super::plant::{ArmState, Plant, PlantError};
@@ -22,7 +22,7 @@ pub struct Sample<const N: usize> {
 /// Runs `steps` samples of period `h` from t = 0, calling `on_sample` at each t_k (k = 0..=steps).
 pub fn run<const N: usize, P, U, C, T>(
     plant: &Plant<N, P, U>,
-    controller: &Controller<C>,
+    controller: &Controller<N, C>,
     trajectory: &T,
     start: ArmState<N>,
     h: f64,
@@ -37,17 +37,19 @@ where
 {
     let mut x = start;
     let mut eso = EsoState::start(&x.q);
+    let mut low_pass = LowPass::start();
     // Time advances as an FMU's does, t_k+1 = t_k + h, so that a master stepping FMUs the same
     // way sees bit-identical numbers.
     let mut t = 0.0;
     for k in 0..=steps {
         let reference = trajectory.at(t);
-        let command = controller.command(&eso, &x.q, &reference).ok_or(PlantError::SingularInertia { t })?;
+        let command = controller.command(&eso, &x.q, &reference, &low_pass).ok_or(PlantError::SingularInertia { t })?;
         on_sample(&Sample { t, plant: x, reference: reference.position, eso, torque: command.torque });
         if k == steps {
             break;
         }
         eso = controller.observe(&eso, &x.q, &command, h);
+        low_pass = low_pass.advance(&command, h, controller.filter_time_constant);
         x = plant.advance(t, h, &x, &command.torque)?;
         t += h;
     }
@@ -57,7 +59,7 @@ where
 /// RMSE per joint of q − xd over the samples with t ≥ `from` (the paper's Table 2 metric).
 pub fn tracking_rmse<const N: usize, P, U, C, T>(
     plant: &Plant<N, P, U>,
-    controller: &Controller<C>,
+    controller: &Controller<N, C>,
     trajectory: &T,
     h: f64,
     duration: f64,
@@ -113,6 +115,8 @@ mod tests {
                     law,
                     tracking: TrackingGains { kp: 500.0, kv: 200.0 },
                     observer: EsoGains::from_gammas([8.0, 28.0, 7.0], 0.01).unwrap(),
+                    filter_time_constant: 0.0,
+                    torque_limit: None,
                 };
                 let r = tracking_rmse(&plant, &controller, &PaperTrajectory, 1e-3, 30.0, 3.0).unwrap();
                 let paper = TABLE2[case][l];

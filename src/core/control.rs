@@ -8,6 +8,7 @@
 
 use super::eso::{EsoGains, EsoState};
 use super::manipulator::{Manipulator, Vector};
+use super::sensor::clip;
 use super::trajectory::Reference;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -24,13 +25,53 @@ pub struct TrackingGains {
     pub kv: f64,
 }
 
+impl TrackingGains {
+    /// kp = ω², kv = 2ω: a critically damped double pole at −ω.
+    pub fn bandwidth(omega: f64) -> Result<TrackingGains, String> {
+        if !(omega > 0.0 && omega.is_finite()) {
+            return Err(format!("omega_c = {omega} must be positive"));
+        }
+        Ok(TrackingGains { kp: omega * omega, kv: 2.0 * omega })
+    }
+}
+
+/// The first-order low-pass on the proposed law's a2 (x1 − x̂1) term, exactly discretised:
+/// at sample k, w_k = w_k−1 + α (v_k − w_k−1) with α = 1 − exp(−h/τ_f), h the step that led
+/// to sample k, and w_0 = 0 (α starts at 0).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LowPass<const N: usize> {
+    /// w_k−1.
+    pub previous: Vector<N>,
+    /// α of the step that led to the current sample.
+    pub alpha: f64,
+}
+
+impl<const N: usize> LowPass<N> {
+    pub fn start() -> Self {
+        LowPass { previous: Vector::<N>::zeros(), alpha: 0.0 }
+    }
+
+    fn filtered(&self, v: &Vector<N>) -> Vector<N> {
+        self.previous + (v - self.previous) * self.alpha
+    }
+
+    /// After the step of size h from the sample where `command` was decided.
+    pub fn advance(&self, command: &Command<N>, h: f64, time_constant: f64) -> Self {
+        LowPass { previous: command.filtered, alpha: -(-h / time_constant).exp_m1() }
+    }
+}
+
 /// Everything a law needs besides the measurement: the controller's nominal arm model and gains.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Controller<A> {
+pub struct Controller<const N: usize, A> {
     pub arm: A,
     pub law: ControlLaw,
     pub tracking: TrackingGains,
     pub observer: EsoGains,
+    /// τ_f of the proposed law's low-pass; 0 for none (the paper).
+    pub filter_time_constant: f64,
+    /// Per-joint torque limits, if the command is clipped; the observer sees the clipped torque.
+    pub torque_limit: Option<Vector<N>>,
 }
 
 /// What a law decides at one sample: the torque, and the rigid-body acceleration the observer
@@ -40,40 +81,46 @@ pub struct Controller<A> {
 pub struct Command<const N: usize> {
     pub torque: Vector<N>,
     pub rigid_acceleration: Vector<N>,
+    /// w_k of the low-pass (the unfiltered term when there is no filter).
+    pub filtered: Vector<N>,
 }
 
-impl<A> Controller<A> {
-    /// The torque at a sample from the measured position x1, the observer state there, and the
-    /// reference. `None` if M(x1) is not positive definite (a non-physical model).
-    pub fn command<const N: usize>(&self, eso: &EsoState<N>, x1: &Vector<N>, reference: &Reference<N>) -> Option<Command<N>>
-    where
-        A: Manipulator<N>,
-    {
+impl<const N: usize, A: Manipulator<N>> Controller<N, A> {
+    /// The torque at a sample from the measured position x1, the observer state there, the
+    /// reference and the low-pass state. `None` if M(x1) is not positive definite (a
+    /// non-physical model).
+    pub fn command(&self, eso: &EsoState<N>, x1: &Vector<N>, reference: &Reference<N>, low_pass: &LowPass<N>) -> Option<Command<N>> {
         let z1 = x1 - reference.position;
         let z2 = eso.velocity - reference.velocity;
         let m = self.arm.inertia(x1);
         let inertia = m.cholesky()?;
         let bias = eso.bias(&self.arm, x1);
         let v = reference.acceleration - z2 * self.tracking.kv - z1 * self.tracking.kp;
+        let innovation = (x1 - eso.position) * self.observer.a2;
+        let filtered = if self.filter_time_constant > 0.0 { low_pass.filtered(&innovation) } else { innovation };
         let compensation = match self.law {
             ControlLaw::Ctc => Vector::<N>::zeros(),
             ControlLaw::CtcEso => eso.unknown_input,
-            ControlLaw::Proposed => (x1 - eso.position) * self.observer.a2 + eso.unknown_input,
+            ControlLaw::Proposed => filtered + eso.unknown_input,
         };
-        let torque = m * (v - compensation) + bias;
-        Some(Command { torque, rigid_acceleration: EsoState::rigid_acceleration(&inertia, &bias, &torque) })
+        let unclipped = m * (v - compensation) + bias;
+        let torque = self.torque_limit.as_ref().map_or(unclipped, |limit| clip(&unclipped, limit));
+        Some(Command { torque, rigid_acceleration: EsoState::rigid_acceleration(&inertia, &bias, &torque), filtered })
+    }
+
+    /// The command for a torque decided elsewhere (or restored): what the observer and the
+    /// low-pass need when `torque` is applied at x1. Equal, bit for bit, to what `command`
+    /// returns for its own torque.
+    pub fn applied(&self, eso: &EsoState<N>, x1: &Vector<N>, torque: &Vector<N>, low_pass: &LowPass<N>) -> Option<Command<N>> {
+        let inertia = self.arm.inertia(x1).cholesky()?;
+        let innovation = (x1 - eso.position) * self.observer.a2;
+        let filtered = if self.filter_time_constant > 0.0 { low_pass.filtered(&innovation) } else { innovation };
+        Some(Command { torque: *torque, rigid_acceleration: EsoState::rigid_acceleration(&inertia, &eso.bias(&self.arm, x1), torque), filtered })
     }
 
     /// The torque alone.
-    pub fn torque<const N: usize>(&self, eso: &EsoState<N>, x1: &Vector<N>, reference: &Reference<N>) -> Vector<N>
-    where
-        A: Manipulator<N>,
-    {
-        self.command(eso, x1, reference).map_or_else(|| Vector::<N>::repeat(f64::NAN), |c| c.torque)
-    }
-
     /// The observer state at the next sample, after `command` was applied at x1.
-    pub fn observe<const N: usize>(&self, eso: &EsoState<N>, x1: &Vector<N>, command: &Command<N>, h: f64) -> EsoState<N> {
+    pub fn observe(&self, eso: &EsoState<N>, x1: &Vector<N>, command: &Command<N>, h: f64) -> EsoState<N> {
         eso.euler_step_with(&self.observer, x1, &command.rigid_acceleration, h)
     }
 }
@@ -84,12 +131,14 @@ mod tests {
     use crate::core::arm2::TwoLinkArm;
     use crate::core::trajectory::{PaperTrajectory, Trajectory};
 
-    fn controller(law: ControlLaw) -> Controller<TwoLinkArm> {
+    fn controller(law: ControlLaw) -> Controller<2, TwoLinkArm> {
         Controller {
             arm: TwoLinkArm::PAPER,
             law,
             tracking: TrackingGains { kp: 500.0, kv: 200.0 },
             observer: EsoGains::from_gammas([8.0, 28.0, 7.0], 0.01).unwrap(),
+            filter_time_constant: 0.0,
+            torque_limit: None,
         }
     }
 

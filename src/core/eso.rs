@@ -33,6 +33,14 @@ impl EsoGains {
         Ok(EsoGains { a1: g1 / epsilon, a2: g2 / (epsilon * epsilon), a3: g3 / (epsilon * epsilon * epsilon) })
     }
 
+    /// The bandwidth parameterisation: a1 = 3ω, a2 = 3ω², a3 = ω³, all poles at −ω.
+    pub fn bandwidth(omega: f64) -> Result<EsoGains, String> {
+        if !(omega > 0.0 && omega.is_finite()) {
+            return Err(format!("omega_o = {omega} must be positive"));
+        }
+        Ok(EsoGains { a1: 3.0 * omega, a2: 3.0 * omega * omega, a3: omega * omega * omega })
+    }
+
     /// The largest step h for which one forward-Euler step of the observer's linear error
     /// dynamics is stable: |1 + h λ| < 1 for every root λ of s³ + a1 s² + a2 s + a3, i.e.
     /// h < −2 Re λ / |λ|².

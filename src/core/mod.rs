@@ -7,6 +7,7 @@ pub mod control;
 pub mod eso;
 pub mod manipulator;
 pub mod plant;
+pub mod sensor;
 pub mod trajectory;
 pub mod uncertainty;
 

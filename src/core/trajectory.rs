@@ -33,6 +33,37 @@ impl Trajectory<2> for PaperTrajectory {
     }
 }
 
+/// Blends from a resting start position into another trajectory over `duration`, with the
+/// quintic s(τ) = 10τ³ − 15τ⁴ + 6τ⁵: r = p0 + s (x(t) − p0). Position, velocity and acceleration
+/// are continuous, start at (p0, 0, 0) and join x at t0 + duration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Blend<const N: usize, T> {
+    pub from: Vector<N>,
+    pub start: f64,
+    pub duration: f64,
+    pub into: T,
+}
+
+impl<const N: usize, T: Trajectory<N>> Trajectory<N> for Blend<N, T> {
+    fn at(&self, t: f64) -> Reference<N> {
+        let target = self.into.at(t);
+        let tau = (t - self.start) / self.duration;
+        if !(tau < 1.0) {
+            return target;
+        }
+        let tau = tau.max(0.0);
+        let s = tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau));
+        let ds = 30.0 * tau * tau * (1.0 - tau) * (1.0 - tau) / self.duration;
+        let dds = 60.0 * tau * (1.0 - tau) * (1.0 - 2.0 * tau) / (self.duration * self.duration);
+        let gap = target.position - self.from;
+        Reference {
+            position: self.from + gap * s,
+            velocity: gap * ds + target.velocity * s,
+            acceleration: gap * dds + target.velocity * (2.0 * ds) + target.acceleration * s,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -47,5 +78,24 @@ mod tests {
             assert!(((b.velocity - a.velocity) / (2.0 * d) - r.acceleration).abs().max() < 1e-8);
         }
         assert!((PaperTrajectory.at(0.0).position - Vector::<2>::new(0.15, 0.1)).abs().max() < 1e-15);
+    }
+
+    #[test]
+    fn blend_starts_at_rest_joins_smoothly_and_has_consistent_derivatives() {
+        let blend = Blend { from: Vector::<2>::new(-0.3, 0.4), start: 0.0, duration: 1.0, into: PaperTrajectory };
+        let r0 = blend.at(0.0);
+        assert_eq!((r0.position, r0.velocity, r0.acceleration), (blend.from, Vector::<2>::zeros(), Vector::<2>::zeros()));
+        let d = 1e-5;
+        for k in 1..40 {
+            let t = k as f64 * 0.03;
+            let (a, b, r) = (blend.at(t - d), blend.at(t + d), blend.at(t));
+            assert!(((b.position - a.position) / (2.0 * d) - r.velocity).abs().max() < 1e-7, "t = {t}");
+            assert!(((b.velocity - a.velocity) / (2.0 * d) - r.acceleration).abs().max() < 1e-6, "t = {t}");
+        }
+        for t in [1.0, 1.5] {
+            assert_eq!(blend.at(t), PaperTrajectory.at(t));
+        }
+        let just_before = blend.at(1.0 - 1e-9);
+        assert!((just_before.acceleration - PaperTrajectory.at(1.0).acceleration).abs().max() < 1e-6);
     }
 }

@@ -7,12 +7,13 @@
 //! length     u32       bytes of the payload that follows
 //! payload    state u16 · time f64 · stop flag u8 + stop time f64 · outputs-stale u8 ·
 //!            reals (u32 count + f64s) · integers (u32 count + i32s) · booleans (u32 count + u8s) ·
-//!            dynamic state (u32 count + f64s)
+//!            dynamic state (u32 byte count + the model's own little-endian layout)
 //! checksum   u32       CRC-32 of every byte before it
 //! ```
 
 use super::instance::Simulation;
 use super::state::State;
+use crate::models::codec::{StateReader as Reader, StateWriter};
 use crate::models::description::ValueStore;
 use crate::models::Model;
 
@@ -33,10 +34,10 @@ pub fn encode<M: Model>(sim: &Simulation<M>) -> Vec<u8> {
     store.integer().iter().for_each(|x| payload.extend(x.to_le_bytes()));
     payload.extend((store.boolean().len() as u32).to_le_bytes());
     store.boolean().iter().for_each(|&x| payload.push(x as u8));
-    let mut dynamic = vec![0.0; M::STATE_LEN];
+    let mut dynamic = StateWriter::default();
     sim.model.save_state(&mut dynamic);
-    payload.extend((dynamic.len() as u32).to_le_bytes());
-    dynamic.iter().for_each(|x| payload.extend(x.to_le_bytes()));
+    payload.extend((dynamic.0.len() as u32).to_le_bytes());
+    payload.extend(dynamic.0);
 
     let guid = M::DESCRIPTION.guid.as_bytes();
     let mut out = Vec::with_capacity(payload.len() + guid.len() + 24);
@@ -51,42 +52,12 @@ pub fn encode<M: Model>(sim: &Simulation<M>) -> Vec<u8> {
     out
 }
 
-/// Reads bytes front to back; every read names what was missing.
-struct Reader<'a> {
-    bytes: &'a [u8],
-}
-
-impl<'a> Reader<'a> {
-    fn take(&mut self, n: usize, what: &str) -> Result<&'a [u8], String> {
-        if self.bytes.len() < n {
-            return Err(format!("the serialized FMU state is truncated (in {what})"));
-        }
-        let (head, rest) = self.bytes.split_at(n);
-        self.bytes = rest;
-        Ok(head)
+fn count(r: &mut Reader, expected: usize, what: &str) -> Result<(), String> {
+    let n = r.u32(what)? as usize;
+    if n != expected {
+        return Err(format!("the serialized FMU state has {n} {what}, this model has {expected}"));
     }
-    fn u8(&mut self, what: &str) -> Result<u8, String> {
-        Ok(self.take(1, what)?[0])
-    }
-    fn u16(&mut self, what: &str) -> Result<u16, String> {
-        Ok(u16::from_le_bytes(self.take(2, what)?.try_into().unwrap()))
-    }
-    fn u32(&mut self, what: &str) -> Result<u32, String> {
-        Ok(u32::from_le_bytes(self.take(4, what)?.try_into().unwrap()))
-    }
-    fn f64(&mut self, what: &str) -> Result<f64, String> {
-        Ok(f64::from_le_bytes(self.take(8, what)?.try_into().unwrap()))
-    }
-    fn i32(&mut self, what: &str) -> Result<i32, String> {
-        Ok(i32::from_le_bytes(self.take(4, what)?.try_into().unwrap()))
-    }
-    fn count(&mut self, expected: usize, what: &str) -> Result<(), String> {
-        let n = self.u32(what)? as usize;
-        if n != expected {
-            return Err(format!("the serialized FMU state has {n} {what}, this model has {expected}"));
-        }
-        Ok(())
-    }
+    Ok(())
 }
 
 pub fn decode<M: Model>(bytes: &[u8]) -> Result<Simulation<M>, String> {
@@ -127,23 +98,20 @@ pub fn decode<M: Model>(bytes: &[u8]) -> Result<Simulation<M>, String> {
     let stop = r.f64("the stop time")?;
     let outputs_stale = r.u8("the output flag")? != 0;
     let mut store = M::Store::default();
-    r.count(store.real().len(), "Real values")?;
+    count(&mut r, store.real().len(), "Real values")?;
     for x in store.real_mut() {
         *x = r.f64("the Real values")?;
     }
-    r.count(store.integer().len(), "Integer values")?;
+    count(&mut r, store.integer().len(), "Integer values")?;
     for x in store.integer_mut() {
         *x = r.i32("the Integer values")?;
     }
-    r.count(store.boolean().len(), "Boolean values")?;
+    count(&mut r, store.boolean().len(), "Boolean values")?;
     for x in store.boolean_mut() {
         *x = r.u8("the Boolean values")? != 0;
     }
-    r.count(M::STATE_LEN, "dynamic state values")?;
-    let mut dynamic = vec![0.0; M::STATE_LEN];
-    for x in dynamic.iter_mut() {
-        *x = r.f64("the dynamic state")?;
-    }
+    let dynamic_len = r.u32("the dynamic state length")? as usize;
+    let dynamic = r.take(dynamic_len, "the dynamic state")?;
     if !r.bytes.is_empty() {
         return Err(format!("the serialized FMU state has {} unexpected trailing bytes", r.bytes.len()));
     }
@@ -151,6 +119,10 @@ pub fn decode<M: Model>(bytes: &[u8]) -> Result<Simulation<M>, String> {
         return Err("the serialized FMU state holds non-finite values".into());
     }
     M::check(&store).map_err(|why| format!("the serialized FMU state holds values this model rejects: {why}"))?;
-    let model = M::restore_state(&store, &dynamic).map_err(|why| format!("the serialized FMU state is invalid: {why}"))?;
+    let mut dynamic = Reader { bytes: dynamic };
+    let model = M::restore_state(&store, &mut dynamic).map_err(|why| format!("the serialized FMU state is invalid: {why}"))?;
+    if !dynamic.bytes.is_empty() {
+        return Err("the serialized FMU state has unexpected bytes in its dynamic state".into());
+    }
     Ok(Simulation { state, store, model, time, stop_time: has_stop.then_some(stop), outputs_stale })
 }

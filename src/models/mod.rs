@@ -1,11 +1,13 @@
 //! One small file per FMU. A model declares nothing its XML does not: its variables come from the
 //! tables build.rs generates, and it only maps them onto the core.
 
+pub mod codec;
 pub mod controller;
 pub mod description;
 pub mod pass_through;
 pub mod plant;
 
+use codec::{StateReader, StateWriter};
 use description::{ModelDescription, ValueStore};
 
 /// Why a model refused a step; the model is left at its last good state.
@@ -22,8 +24,6 @@ pub enum StepRefusal {
 pub trait Model: Clone + Send + 'static {
     type Store: ValueStore;
     const DESCRIPTION: &'static ModelDescription;
-    /// Number of f64 values in the dynamic state (what `save_state` writes).
-    const STATE_LEN: usize;
 
     /// Why these values cannot be simulated, if they cannot. Called on a tentative copy of the
     /// store before a set is committed, so that a rejected call stores nothing.
@@ -37,8 +37,8 @@ pub trait Model: Clone + Send + 'static {
     /// Advances the dynamic state from `time` to `time + h`, inputs held; the store's outputs
     /// are those at `time`.
     fn do_step(&mut self, store: &Self::Store, time: f64, h: f64) -> Result<(), StepRefusal>;
-    /// The dynamic state, for serialization.
-    fn save_state(&self, out: &mut [f64]);
-    /// A model with these values and this dynamic state.
-    fn restore_state(store: &Self::Store, state: &[f64]) -> Result<Self, String>;
+    /// Writes the dynamic state (everything not derived from the store), for serialization.
+    fn save_state(&self, out: &mut StateWriter);
+    /// A model with these values and the dynamic state `save_state` wrote.
+    fn restore_state(store: &Self::Store, input: &mut StateReader) -> Result<Self, String>;
 }

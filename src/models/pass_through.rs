@@ -1,6 +1,7 @@
 //! The PassThrough FMU: y[i] = u[(i − 1) mod 2 + 1]. It does no work, so a master that drives two
 //! of them in the arm loop's call pattern measures its own overhead (bench/closed_loop.py).
 
+use super::codec::{StateReader, StateWriter};
 use super::{Model, StepRefusal};
 use crate::models::description::*;
 
@@ -16,7 +17,6 @@ pub struct PassThrough;
 impl Model for PassThrough {
     type Store = Store;
     const DESCRIPTION: &'static ModelDescription = &variables::DESCRIPTION;
-    const STATE_LEN: usize = 0;
 
     fn check(_: &Store) -> Result<(), String> {
         Ok(())
@@ -33,8 +33,8 @@ impl Model for PassThrough {
     fn do_step(&mut self, _: &Store, _: f64, _: f64) -> Result<(), StepRefusal> {
         Ok(())
     }
-    fn save_state(&self, _: &mut [f64]) {}
-    fn restore_state(_: &Store, _: &[f64]) -> Result<Self, String> {
+    fn save_state(&self, _: &mut StateWriter) {}
+    fn restore_state(_: &Store, _: &mut StateReader) -> Result<Self, String> {
         Ok(PassThrough)
     }
 }

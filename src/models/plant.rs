@@ -1,9 +1,11 @@
 //! The ArmPlant FMU: the paper's 2-DOF arm with friction, disturbance and the two fault profiles,
 //! integrated by RK4 substeps between communication points with the torque held.
 
+use super::codec::{StateReader, StateWriter};
 use super::{Model, StepRefusal};
 use crate::core::arm2::TwoLinkArm;
 use crate::core::plant::{ArmState, Plant, PlantError};
+use crate::core::sensor::{clip, NoiseSource, PositionSensor};
 use crate::core::uncertainty::{FaultTiming, PaperFault, PaperUncertainty, Uncertainty};
 use crate::core::Vector;
 use crate::models::description::*;
@@ -22,17 +24,28 @@ pub const MAX_SUBSTEP: f64 = 1e-3;
 
 type PaperPlant = Plant<2, TwoLinkArm, PaperUncertainty>;
 
+/// What the FMU adds around the arm: its position sensor and its actuators' limits.
+#[derive(Debug, Clone, PartialEq)]
+struct Instruments {
+    sensor: PositionSensor<2>,
+    torque_limit: Option<Vector<2>>,
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct ArmPlant {
     plant: PaperPlant,
+    instruments: Instruments,
     state: ArmState<2>,
+    noise: NoiseSource,
+    /// The sensor's reading at the current communication point: drawn once per point.
+    measured: Vector<2>,
 }
 
 fn pair(store: &Store, slots: [usize; 2]) -> Vector<2> {
     Vector::<2>::new(store.real[slots[0]], store.real[slots[1]])
 }
 
-fn configure(store: &Store) -> Result<PaperPlant, String> {
+fn configure(store: &Store) -> Result<(PaperPlant, Instruments), String> {
     let r = &store.real;
     let arm = TwoLinkArm {
         m1: r[real::M1], m2: r[real::M2], l1: r[real::L1], l2: r[real::L2], r1: r[real::R1],
@@ -54,25 +67,51 @@ fn configure(store: &Store) -> Result<PaperPlant, String> {
         fault,
         fault_scale: pair(store, real::FAULT_SCALE),
     };
-    Ok(Plant { arm, uncertainty, max_substep: MAX_SUBSTEP })
+    let torque_limit = if store.boolean[boolean::ACTUATOR_SATURATE] {
+        let limit = pair(store, real::ACTUATOR_TAU_MAX);
+        if limit.iter().any(|&l| l <= 0.0) {
+            return Err(format!("actuator.tau_max = [{}, {}] must be positive to saturate", limit[0], limit[1]));
+        }
+        Some(limit)
+    } else {
+        None
+    };
+    let sensor = PositionSensor { noise_std: pair(store, real::SENSOR_NOISE_STD), resolution: pair(store, real::SENSOR_RESOLUTION) };
+    Ok((Plant { arm, uncertainty, max_substep: MAX_SUBSTEP }, Instruments { sensor, torque_limit }))
 }
+
+fn seed(store: &Store) -> u64 {
+    // The Integer's bit pattern: every seed, negative ones too, is its own sequence.
+    store.integer[integer::SENSOR_SEED] as u32 as u64
+}
+
+impl ArmPlant {
+    fn read_sensor(&mut self) {
+        self.measured = self.instruments.sensor.measure(&self.state.q, &mut self.noise);
+    }
+}
+
+
 
 impl Model for ArmPlant {
     type Store = Store;
     const DESCRIPTION: &'static ModelDescription = &variables::DESCRIPTION;
-    const STATE_LEN: usize = 4;
 
     fn check(store: &Store) -> Result<(), String> {
         configure(store).map(|_| ())
     }
 
     fn initial(store: &Store, _time: f64) -> Self {
-        let plant = configure(store).expect("the FMI layer only passes checked values");
-        ArmPlant { plant, state: ArmState { q: pair(store, real::Q0), qdot: pair(store, real::QDOT0) } }
+        let (plant, instruments) = configure(store).expect("the FMI layer only passes checked values");
+        let state = ArmState { q: pair(store, real::Q0), qdot: pair(store, real::QDOT0) };
+        let mut model = ArmPlant { plant, instruments, state, noise: NoiseSource::new(seed(store)), measured: state.q };
+        // The first draw belongs to t = start.
+        model.read_sensor();
+        model
     }
 
     fn retune(&mut self, store: &Store) {
-        self.plant = configure(store).expect("the FMI layer only passes checked values");
+        (self.plant, self.instruments) = configure(store).expect("the FMI layer only passes checked values");
     }
 
     fn update_outputs(&self, store: &mut Store, time: f64) {
@@ -80,35 +119,48 @@ impl Model for ArmPlant {
         // M(q) is positive definite for every checked parameter set, so ζ always exists.
         let zeta = self.plant.lumped_input(time, x).unwrap_or_else(Vector::<2>::zeros);
         let kappa = self.plant.uncertainty.fault_activation(time);
-        for (slots, value) in [(real::Q, x.q), (real::QDOT, x.qdot), (real::ZETA, zeta), (real::KAPPA, kappa)] {
+        let outputs = [(real::Q, self.measured), (real::Q_TRUE, x.q), (real::QDOT, x.qdot), (real::ZETA, zeta), (real::KAPPA, kappa)];
+        for (slots, value) in outputs {
             store.real[slots[0]] = value[0];
             store.real[slots[1]] = value[1];
         }
     }
 
     fn do_step(&mut self, store: &Store, time: f64, h: f64) -> Result<(), StepRefusal> {
-        match self.plant.advance(time, h, &self.state, &pair(store, real::TAU)) {
+        let command = pair(store, real::TAU);
+        let tau = self.instruments.torque_limit.as_ref().map_or(command, |limit| clip(&command, limit));
+        match self.plant.advance(time, h, &self.state, &tau) {
             Ok(next) => {
                 self.state = next;
+                self.read_sensor();
                 Ok(())
             }
             Err(PlantError::NonFinite { t }) | Err(PlantError::SingularInertia { t }) => Err(StepRefusal::Error(format!(
                 "the arm's state would become non-finite at t = {t} under tau = [{}, {}]; it stays at t = {time}",
-                store.real[real::TAU[0]], store.real[real::TAU[1]]
+                tau[0], tau[1]
             ))),
         }
     }
 
-    fn save_state(&self, out: &mut [f64]) {
+    fn save_state(&self, out: &mut StateWriter) {
         let x = &self.state;
-        out.copy_from_slice(&[x.q[0], x.q[1], x.qdot[0], x.qdot[1]]);
+        out.f64s(&[x.q[0], x.q[1], x.qdot[0], x.qdot[1], self.measured[0], self.measured[1]]);
+        out.u128(self.noise.position());
     }
 
-    fn restore_state(store: &Store, s: &[f64]) -> Result<Self, String> {
-        let state = ArmState { q: Vector::<2>::new(s[0], s[1]), qdot: Vector::<2>::new(s[2], s[3]) };
-        if !state.is_finite() {
-            return Err("the arm state is not finite".into());
+    fn restore_state(store: &Store, input: &mut StateReader) -> Result<Self, String> {
+        let mut v = [0.0; 6];
+        for x in v.iter_mut() {
+            *x = input.finite("arm state")?;
         }
-        Ok(ArmPlant { plant: configure(store)?, state })
+        let position = input.u128("noise generator position")?;
+        let (plant, instruments) = configure(store)?;
+        Ok(ArmPlant {
+            plant,
+            instruments,
+            state: ArmState { q: Vector::<2>::new(v[0], v[1]), qdot: Vector::<2>::new(v[2], v[3]) },
+            noise: NoiseSource::at(seed(store), position),
+            measured: Vector::<2>::new(v[4], v[5]),
+        })
     }
 }

@@ -1,0 +1,135 @@
+"""The tuning study beyond the paper: case 2 with a noisy sensor (1e-5 rad, 3 seeds) and with a
+16-bit encoder, every preset with the proposed law and with CTC-ESO, plus robustness rows
+(payload +50 %, a one-sample computation delay), all through the FMUs with fmpy. Writes
+results/tuning.md and results/tuning.png.
+
+Metrics over 3-30 s: tracking RMSE of q_true - q_des (per joint, then RMS over the joints), and
+torque noise: the std of tau minus its centred 51-sample moving average (per joint, then RMS over
+the joints; the last 25 samples, whose window runs past the end, are left out)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import ftc_master as master  # noqa: E402
+
+NOISE = 1e-5
+SEEDS = (1, 2, 3)
+ENCODER = 2 * np.pi / 65536
+WINDOW = 51
+LAWS = ("Proposed", "CTC_ESO")
+# What the issue asks of each preset's proposed law, as ratios to the paper preset's (RMSE, torque noise).
+ACCEPTANCE = {"paper_lpf": (1.05, 0.26), "quiet": (0.85, 0.020), "balanced": (0.19, 0.064), "precise": (0.080, 0.19)}
+
+
+def metrics(run: master.Run, start: float = 3.0) -> tuple[float, float]:
+    """(tracking RMSE, torque noise), both RMS over the two joints."""
+    mask = run.t >= start - 1e-9
+    e = np.stack([run.plant[f"q_true[{j}]"] - run.controller[f"q_des[{j}]"] for j in (1, 2)])[:, mask]
+    rmse = np.sqrt(np.mean(np.mean(e ** 2, axis=1)))
+    half = WINDOW // 2
+    noise = []
+    for j in (1, 2):
+        tau = run.controller[f"tau[{j}]"]
+        trend = np.convolve(tau, np.ones(WINDOW) / WINDOW, mode="valid")  # trend[i] centred on tau[i + half]
+        centred = np.arange(half, len(tau) - half)
+        keep = mask[centred]
+        noise.append(np.std(tau[centred][keep] - trend[keep]))
+    return float(rmse), float(np.sqrt(np.mean(np.square(noise))))
+
+
+def run(preset: str, law: str, plant: dict, delay: int = 0) -> tuple[float, float]:
+    return metrics(master.closed_loop(law=law, fault="abrupt", preset=preset, plant_values=plant, delay=delay))
+
+
+def noisy(seed: int) -> dict:
+    return {"sensor.noise_std[1]": NOISE, "sensor.noise_std[2]": NOISE, "sensor.seed": seed}
+
+
+def mean_over_seeds(preset: str, law: str, extra: dict | None = None, delay: int = 0) -> tuple[float, float]:
+    values = [run(preset, law, {**noisy(s), **(extra or {})}, delay) for s in SEEDS]
+    return float(np.mean([v[0] for v in values])), float(np.mean([v[1] for v in values]))
+
+
+def study(seeds=SEEDS):
+    """All rows of the study: {(condition, preset, law): (rmse, torque noise)}."""
+    rows = {}
+    encoder = {"sensor.resolution[1]": ENCODER, "sensor.resolution[2]": ENCODER}
+    for preset in master.PRESETS:
+        for law in LAWS:
+            rows[("noise 1e-5 rad", preset, law)] = mean_over_seeds(preset, law)
+            rows[("16-bit encoder", preset, law)] = run(preset, law, encoder)
+        rows[("noise + payload m2 = 1.95", preset, "Proposed")] = run(preset, "Proposed", {**noisy(1), "m2": 1.95})
+        rows[("noise + one-sample delay", preset, "Proposed")] = run(preset, "Proposed", noisy(1), delay=1)
+    return rows
+
+
+def report(rows) -> str:
+    base = rows[("noise 1e-5 rad", "paper", "Proposed")]
+    lines = [
+        "# Tuning study: the paper's loop with real sensors",
+        "",
+        "Case 2 (abrupt fault), h = 1 ms, through ArmController.fmu and ArmPlant.fmu with fmpy",
+        "(`python/tuning.py`). Tracking RMSE of q_true - q_des and torque noise (std of tau minus its",
+        f"centred {WINDOW}-sample moving average), both over 3-30 s and RMS over the joints. The noise",
+        f"rows are the mean of seeds {', '.join(map(str, SEEDS))}; ratios are to the `paper` preset's proposed law",
+        "under the same noise. Payload: the plant's m2 = 1.95 kg (+50 %), the controller keeps its",
+        "nominal model. Delay: the torque computed at t_k is applied over [t_k+1, t_k+2).",
+        "",
+        "| condition | preset | law | RMSE (rad) | torque noise (N.m) | RMSE ratio | noise ratio |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for (condition, preset, law), (rmse, noise) in rows.items():
+        lines.append(f"| {condition} | {preset} | {law} | {rmse:.3e} | {noise:.3e} | {rmse / base[0]:.3f} | {noise / base[1]:.4f} |")
+    lines += ["", "## Acceptance (noise 1e-5 rad, proposed law, mean of 3 seeds)", "",
+              "| preset | RMSE ratio | limit | torque-noise ratio | limit |", "|---|---|---|---|---|"]
+    for preset, (r_max, n_max) in ACCEPTANCE.items():
+        rmse, noise = rows[("noise 1e-5 rad", preset, "Proposed")]
+        lines.append(f"| {preset} | {rmse / base[0]:.3f} | ≤ {r_max} | {noise / base[1]:.4f} | ≤ {n_max} |")
+    return "\n".join(lines) + "\n"
+
+
+def plot(rows, path: Path):
+    fig, ax = plt.subplots(figsize=(7, 5))
+    markers = {"Proposed": "o", "CTC_ESO": "s"}
+    for law in LAWS:
+        pts = [(rows[("noise 1e-5 rad", p, law)], p) for p in master.PRESETS]
+        ax.loglog([v[1] for v, _ in pts], [v[0] for v, _ in pts], markers[law] + "-", label=f"{law}, noise 1e-5 rad")
+        for (rmse_noise, preset) in pts:
+            ax.annotate(preset, (rmse_noise[1], rmse_noise[0]), textcoords="offset points", xytext=(5, 4), fontsize=8)
+    paper = rows[("noise 1e-5 rad", "paper", "Proposed")]
+    ax.loglog([paper[1]], [paper[0]], "r*", markersize=16, label="the paper's tuning (proposed)")
+    ax.set_xlabel("torque noise (N·m)")
+    ax.set_ylabel("tracking RMSE of q_true (rad)")
+    ax.set_title("Case 2 with a noisy position sensor: accuracy against torque noise")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--out", type=Path, default=master.ROOT / "results")
+    args = parser.parse_args(argv)
+    args.out.mkdir(parents=True, exist_ok=True)
+    rows = study()
+    text = report(rows)
+    (args.out / "tuning.md").write_text(text)
+    plot(rows, args.out / "tuning.png")
+    print(text)
+    print(f"wrote {args.out / 'tuning.md'} and {args.out / 'tuning.png'}")
+
+
+if __name__ == "__main__":
+    main()
