@@ -96,8 +96,7 @@ impl<const N: usize, A: Manipulator<N>> Controller<N, A> {
         let inertia = m.cholesky()?;
         let bias = eso.bias(&self.arm, x1);
         let v = reference.acceleration - z2 * self.tracking.kv - z1 * self.tracking.kp;
-        let innovation = (x1 - eso.position) * self.observer.a2;
-        let filtered = if self.filter_time_constant > 0.0 { low_pass.filtered(&innovation) } else { innovation };
+        let filtered = self.filtered_innovation(eso, x1, low_pass);
         let compensation = match self.law {
             ControlLaw::Ctc => Vector::<N>::zeros(),
             ControlLaw::CtcEso => eso.unknown_input,
@@ -113,12 +112,25 @@ impl<const N: usize, A: Manipulator<N>> Controller<N, A> {
     /// returns for its own torque.
     pub fn applied(&self, eso: &EsoState<N>, x1: &Vector<N>, torque: &Vector<N>, low_pass: &LowPass<N>) -> Option<Command<N>> {
         let inertia = self.arm.inertia(x1).cholesky()?;
-        let innovation = (x1 - eso.position) * self.observer.a2;
-        let filtered = if self.filter_time_constant > 0.0 { low_pass.filtered(&innovation) } else { innovation };
+        let filtered = self.filtered_innovation(eso, x1, low_pass);
         Some(Command { torque: *torque, rigid_acceleration: EsoState::rigid_acceleration(&inertia, &eso.bias(&self.arm, x1), torque), filtered })
     }
 
+    /// a2 (x1 − x̂1), through the low-pass when there is one: w_k.
+    fn filtered_innovation(&self, eso: &EsoState<N>, x1: &Vector<N>, low_pass: &LowPass<N>) -> Vector<N> {
+        let innovation = (x1 - eso.position) * self.observer.a2;
+        if self.filter_time_constant > 0.0 {
+            low_pass.filtered(&innovation)
+        } else {
+            innovation
+        }
+    }
+
     /// The torque alone.
+    pub fn torque(&self, eso: &EsoState<N>, x1: &Vector<N>, reference: &Reference<N>) -> Vector<N> {
+        self.command(eso, x1, reference, &LowPass::start()).map_or_else(|| Vector::<N>::repeat(f64::NAN), |c| c.torque)
+    }
+
     /// The observer state at the next sample, after `command` was applied at x1.
     pub fn observe(&self, eso: &EsoState<N>, x1: &Vector<N>, command: &Command<N>, h: f64) -> EsoState<N> {
         eso.euler_step_with(&self.observer, x1, &command.rigid_acceleration, h)
