@@ -103,7 +103,7 @@ def plot(rows, path: Path):
     markers = {"Proposed": "o", "CTC_ESO": "s"}
     for law in LAWS:
         pts = [(rows[("noise 1e-5 rad", p, law)], p) for p in master.PRESETS]
-        ax.loglog([v[1] for v, _ in pts], [v[0] for v, _ in pts], markers[law] + "-", label=f"{law}, noise 1e-5 rad")
+        ax.loglog([v[1] for v, _ in pts], [v[0] for v, _ in pts], markers[law], linestyle="none", label=f"{law}, noise 1e-5 rad")
         for (rmse_noise, preset) in pts:
             ax.annotate(preset, (rmse_noise[1], rmse_noise[0]), textcoords="offset points", xytext=(5, 4), fontsize=8)
     paper = rows[("noise 1e-5 rad", "paper", "Proposed")]

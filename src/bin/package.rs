@@ -39,13 +39,21 @@ fn overview(model: &str) -> &'static str {
             compensator (Appendix A), or the paper's proposed compensator (eq. 16). The torque <code>tau</code> \
             depends directly on the input <code>q</code>: set <code>q</code>, then read <code>tau</code>, then step. \
             Each <code>fmi2DoStep</code> advances the observer by one forward-Euler step with that <code>q</code> and \
-            <code>tau</code>, as the paper's 1 kHz digital controller does.",
+            <code>tau</code>, as the paper's 1 kHz digital controller does. Beyond the paper (defaults keep it): \
+            bandwidth forms of the observer and tracking gains (<code>observer_form</code>, <code>omega_o</code>, \
+            <code>gain_form</code>, <code>omega_c</code>), a low-pass on the proposed law's innovation term \
+            (<code>tau_f</code>), torque limits with the observer fed the clipped torque (<code>saturate</code>, \
+            <code>tau_max</code>), and a smooth start of the reference (<code>ramp_time</code>). Tuning presets \
+            ship as SSP parameter sets in <code>resources/presets/</code>.",
         _ => "The paper's 2-DOF planar arm M(q)q&#776; + C(q,q&#775;)q&#775; + G(q) + Fr(q&#775;) + &tau;d = &tau; with \
             friction, disturbance and an injected actuator fault &Phi; = &kappa;(t &minus; Tf)&Theta;(q, q&#775;, t) \
             added to the acceleration (eqs. 1&ndash;3). <code>fault</code> selects none, the incipient fault of case 1 \
             or the abrupt fault of case 2; each profile keeps its own parameters with the paper's values. The torque \
             input is held over each communication step, which is integrated with classical RK4 in substeps of at most \
-            1 ms (split at the fault onsets), so any step size is accurate.",
+            1 ms (split at the fault onsets), so any step size is accurate. <code>q</code> is what the position \
+            sensor reports (white noise <code>sensor.noise_std</code> from seed <code>sensor.seed</code>, then encoder \
+            quantisation <code>sensor.resolution</code>; ideal by default), <code>q_true</code> the true position; \
+            <code>actuator.saturate</code> clips the torque input to <code>actuator.tau_max</code>.",
     }
 }
 
