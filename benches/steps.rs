@@ -7,8 +7,8 @@ use fmi_sys::fmi2::logger::callback_logger_handler;
 use fmi_sys::fmi2::*;
 use ftc_fmu::core::arm2::TwoLinkArm;
 use ftc_fmu::core::closed_loop;
-use ftc_fmu::core::control::{ControlLaw, Controller, LowPass, TrackingGains};
-use ftc_fmu::core::eso::{EsoGains, EsoState};
+use ftc_fmu::core::control::{ControlLaw, Controller, LowPass};
+use ftc_fmu::core::eso::EsoState;
 use ftc_fmu::core::plant::{ArmState, Plant};
 use ftc_fmu::core::trajectory::{PaperTrajectory, Trajectory};
 use ftc_fmu::core::uncertainty::{PaperFault, PaperUncertainty};
@@ -22,14 +22,7 @@ use std::ffi::CString;
 const H: f64 = 1e-3;
 
 fn controller_core() -> Controller<2, TwoLinkArm> {
-    Controller {
-        arm: TwoLinkArm::PAPER,
-        law: ControlLaw::Proposed,
-        tracking: TrackingGains { kp: 500.0, kv: 200.0 },
-        observer: EsoGains::from_gammas([8.0, 28.0, 7.0], 0.01).unwrap(),
-        filter_time_constant: 0.0,
-        torque_limit: None,
-    }
+    Controller::paper(ControlLaw::Proposed)
 }
 
 fn plant_core() -> Plant<2, TwoLinkArm, PaperUncertainty> {

@@ -4,8 +4,7 @@
 
 use ftc_fmu::core::arm2::TwoLinkArm;
 use ftc_fmu::core::closed_loop;
-use ftc_fmu::core::control::{ControlLaw, Controller, TrackingGains};
-use ftc_fmu::core::eso::EsoGains;
+use ftc_fmu::core::control::{ControlLaw, Controller};
 use ftc_fmu::core::plant::{ArmState, Plant};
 use ftc_fmu::core::trajectory::PaperTrajectory;
 use ftc_fmu::core::uncertainty::{PaperFault, PaperUncertainty};
@@ -19,14 +18,7 @@ const STEPS: usize = 30_000;
 /// q at every sample, and the median wall time of one plant step over `repeats` runs.
 fn run(substeps: usize, repeats: usize) -> (Vec<Vector<2>>, f64) {
     let plant = Plant { arm: TwoLinkArm::PAPER, uncertainty: PaperUncertainty::new(PaperFault::ABRUPT), max_substep: H / substeps as f64 };
-    let controller = Controller {
-        arm: TwoLinkArm::PAPER,
-        law: ControlLaw::Proposed,
-        tracking: TrackingGains { kp: 500.0, kv: 200.0 },
-        observer: EsoGains::from_gammas([8.0, 28.0, 7.0], 0.01).unwrap(),
-        filter_time_constant: 0.0,
-        torque_limit: None,
-    };
+    let controller = Controller::paper(ControlLaw::Proposed);
     let mut times = Vec::new();
     let mut q = Vec::new();
     for _ in 0..repeats {

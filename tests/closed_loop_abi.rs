@@ -5,8 +5,7 @@ mod common;
 use common::*;
 use ftc_fmu::core::arm2::TwoLinkArm;
 use ftc_fmu::core::closed_loop;
-use ftc_fmu::core::control::{ControlLaw, Controller, TrackingGains};
-use ftc_fmu::core::eso::EsoGains;
+use ftc_fmu::core::control::{ControlLaw, Controller};
 use ftc_fmu::core::plant::{ArmState, Plant};
 use ftc_fmu::core::trajectory::PaperTrajectory;
 use ftc_fmu::core::uncertainty::{PaperFault, PaperUncertainty};
@@ -32,14 +31,7 @@ fn fmus_through_the_c_abi_equal_the_core_loop_bit_for_bit() {
         closed_loop(&controller, &plant, h, steps, |_, q, tau| via_fmus.push([q[0], q[1], tau[0], tau[1]]));
 
         let core_plant = Plant { arm: TwoLinkArm::PAPER, uncertainty: PaperUncertainty::new(PaperFault::ABRUPT), max_substep: MAX_SUBSTEP };
-        let core_controller = Controller {
-            arm: TwoLinkArm::PAPER,
-            law,
-            tracking: TrackingGains { kp: 500.0, kv: 200.0 },
-            observer: EsoGains::from_gammas([8.0, 28.0, 7.0], 0.01).unwrap(),
-            filter_time_constant: 0.0,
-            torque_limit: None,
-        };
+        let core_controller = Controller::paper(law);
         let start = ArmState { q: Vector::<2>::zeros(), qdot: Vector::<2>::zeros() };
         let mut via_core = Vec::new();
         closed_loop::run(&core_plant, &core_controller, &PaperTrajectory, start, h, steps, |s| {

@@ -92,8 +92,7 @@ where
 mod tests {
     use super::*;
     use crate::core::arm2::TwoLinkArm;
-    use crate::core::control::{ControlLaw, TrackingGains};
-    use crate::core::eso::EsoGains;
+    use crate::core::control::ControlLaw;
     use crate::core::trajectory::PaperTrajectory;
     use crate::core::uncertainty::{PaperFault, PaperUncertainty};
 
@@ -110,14 +109,7 @@ mod tests {
             let plant = Plant { arm: TwoLinkArm::PAPER, uncertainty: PaperUncertainty::new(fault), max_substep: 1e-4 };
             let mut rmse = Vec::new();
             for (l, law) in laws.into_iter().enumerate() {
-                let controller = Controller {
-                    arm: TwoLinkArm::PAPER,
-                    law,
-                    tracking: TrackingGains { kp: 500.0, kv: 200.0 },
-                    observer: EsoGains::from_gammas([8.0, 28.0, 7.0], 0.01).unwrap(),
-                    filter_time_constant: 0.0,
-                    torque_limit: None,
-                };
+                let controller = Controller::paper(law);
                 let r = tracking_rmse(&plant, &controller, &PaperTrajectory, 1e-3, 30.0, 3.0).unwrap();
                 let paper = TABLE2[case][l];
                 for (ours, theirs) in [(r[0], paper.0), (r[1], paper.1)] {

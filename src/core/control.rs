@@ -6,6 +6,7 @@
 //!   CTC-ESO:  u = u0 − M(x1) ζ̂                       (Appendix A)
 //!   proposed: u = u0 − M(x1) [a2 (x1 − x̂1) + ζ̂]       (eq. 16)
 
+use super::arm2::TwoLinkArm;
 use super::eso::{EsoGains, EsoState};
 use super::manipulator::{Manipulator, Vector};
 use super::sensor::clip;
@@ -74,6 +75,21 @@ pub struct Controller<const N: usize, A> {
     pub torque_limit: Option<Vector<N>>,
 }
 
+impl Controller<2, TwoLinkArm> {
+    /// The paper's controller: Table 1's nominal arm, kp = 500, kv = 200, γ = (8, 28, 7),
+    /// ε = 0.01, no filter, no torque limit.
+    pub fn paper(law: ControlLaw) -> Self {
+        Controller {
+            arm: TwoLinkArm::PAPER,
+            law,
+            tracking: TrackingGains { kp: 500.0, kv: 200.0 },
+            observer: EsoGains::from_gammas([8.0, 28.0, 7.0], 0.01).expect("the paper's gains are Hurwitz"),
+            filter_time_constant: 0.0,
+            torque_limit: None,
+        }
+    }
+}
+
 /// What a law decides at one sample: the torque, and the rigid-body acceleration the observer
 /// predicts under it (eq. 5), computed from the same M(x1), V and G, so that the step that
 /// follows needs no second evaluation of the model.
@@ -140,18 +156,10 @@ impl<const N: usize, A: Manipulator<N>> Controller<N, A> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::core::arm2::TwoLinkArm;
     use crate::core::trajectory::{PaperTrajectory, Trajectory};
 
     fn controller(law: ControlLaw) -> Controller<2, TwoLinkArm> {
-        Controller {
-            arm: TwoLinkArm::PAPER,
-            law,
-            tracking: TrackingGains { kp: 500.0, kv: 200.0 },
-            observer: EsoGains::from_gammas([8.0, 28.0, 7.0], 0.01).unwrap(),
-            filter_time_constant: 0.0,
-            torque_limit: None,
-        }
+        Controller::paper(law)
     }
 
     /// The property Theorem 2's proof rests on.
