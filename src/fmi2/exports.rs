@@ -1,6 +1,8 @@
 //! The exported FMI 2.0 co-simulation functions. Each is a thin shell around [`call`]: catch
 //! panics, check the instance pointer and the calling-sequence table, check the arguments,
 //! dispatch to the instance, and turn the result into a status, a log message and a state.
+//! Their safety contract is the FMI 2.0 standard's: pointers as the standard defines them.
+#![allow(clippy::missing_safety_doc)]
 
 use super::instance::{Failure, Instance, Outcome, Slave};
 use super::logger::{Category, Logger};
