@@ -306,6 +306,17 @@ fn a_step_beyond_the_observers_euler_limit_is_discarded_and_the_state_kept() {
 }
 
 #[test]
+fn a_bandwidth_observer_beyond_its_euler_limit_names_the_bound_on_omega_o() {
+    let f = Fmu::ready(Which::Controller, "rule5-bandwidth");
+    assert_eq!(f.set_integer(&["observer_form"], &[2]), OK);
+    assert_eq!(f.set_real(&["omega_o"], &[2500.0]), OK);
+    assert_eq!(f.get_real(&["eso_gain[1]"]), vec![7500.0]);
+    assert_eq!(f.step(0.0, 1e-3), DISCARD);
+    let m = last_message("rule5-bandwidth");
+    assert!(m.contains("stability limit 8.000000e-4 s") && m.contains("omega_o must stay below 2/h = 2000"), "{m}");
+}
+
+#[test]
 fn a_plant_step_that_would_blow_up_is_refused_and_the_state_kept() {
     let f = Fmu::ready(Which::Plant, "rule5-plant");
     assert_eq!(f.set_real(&["tau[1]"], &[1e300]), OK);

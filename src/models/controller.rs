@@ -53,9 +53,14 @@ fn configure(store: &Store) -> Result<(Controller<2, TwoLinkArm>, f64), String> 
         r2: r[real::R2], i1: r[real::I1], i2: r[real::I2], g: r[real::G],
     };
     arm.check()?;
-    let observer = match store.integer[integer::OBSERVER_FORM] {
-        BANDWIDTH => EsoGains::bandwidth(r[real::OMEGA_O])?,
-        _ => EsoGains::from_gammas([r[real::GAMMA1], r[real::GAMMA2], r[real::GAMMA3]], r[real::EPSILON])?,
+    // The step limit of a triple pole at −ω is exactly 2/ω; computing it from the (defective)
+    // companion matrix's eigenvalues would be off by ~0.1 %.
+    let (observer, step_limit) = match store.integer[integer::OBSERVER_FORM] {
+        BANDWIDTH => (EsoGains::bandwidth(r[real::OMEGA_O])?, 2.0 / r[real::OMEGA_O]),
+        _ => {
+            let gains = EsoGains::from_gammas([r[real::GAMMA1], r[real::GAMMA2], r[real::GAMMA3]], r[real::EPSILON])?;
+            (gains, gains.euler_step_limit())
+        }
     };
     let tracking = match store.integer[integer::GAIN_FORM] {
         BANDWIDTH => TrackingGains::bandwidth(r[real::OMEGA_C])?,
@@ -77,7 +82,7 @@ fn configure(store: &Store) -> Result<(Controller<2, TwoLinkArm>, f64), String> 
         None
     };
     let controller = Controller { arm, law, tracking, observer, filter_time_constant: r[real::TAU_F], torque_limit };
-    Ok((controller, observer.euler_step_limit()))
+    Ok((controller, step_limit))
 }
 
 impl ArmController {
@@ -173,7 +178,7 @@ impl Model for ArmController {
             return Err(StepRefusal::Discard(format!(
                 "step size {h} s exceeds the forward-Euler stability limit {:.6e} s of the observer \
                  (a1 = {}, a2 = {}, a3 = {}); take smaller steps, or lower the observer's bandwidth \
-                 (with observer_form = bandwidth, omega_o must stay below 2/h = {:.6} rad/s)",
+                 (with observer_form = bandwidth, omega_o must stay below 2/h = {} rad/s)",
                 self.step_limit, o.a1, o.a2, o.a3, 2.0 / h
             )));
         }
