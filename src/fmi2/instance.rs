@@ -169,6 +169,16 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
+    /// Refuses a store whose outputs overflowed. Inputs and parameters are checked finite
+    /// before they are stored, so any non-finite Real is an output (or a calculated parameter).
+    fn outputs_finite(store: &M::Store) -> Result<(), Failure> {
+        if store.real().iter().all(|x| x.is_finite()) {
+            return Ok(());
+        }
+        let v = M::DESCRIPTION.variables.iter().find(|v| v.kind == Kind::Real && !store.real()[v.slot].is_finite()).expect("a non-finite Real");
+        Err(Failure::error(format!("rejected: with these values the output {} would be {}", v.name, store.real()[v.slot])))
+    }
+
     /// The hot path of a master loop, a few inputs set between steps: written in place, with
     /// their old values kept to roll back, so that a refused call still stores nothing. `None`
     /// when the set holds anything but inputs (the general path then handles it).
@@ -208,17 +218,13 @@ impl<M: Model> Instance<M> {
         }
         sim.model.update_outputs(&mut sim.store, sim.time);
         sim.outputs_stale = false;
-        // Inputs are finite already, so any non-finite Real is an output.
-        if let Some(v) = sim.store.real().iter().any(|x| !x.is_finite()).then(|| {
-            M::DESCRIPTION.variables.iter().find(|v| v.kind == Kind::Real && !sim.store.real()[v.slot].is_finite())
-        }).flatten() {
-            let message = format!("rejected: with these values the output {} would be {}", v.name, sim.store.real()[v.slot]);
+        if let Err(failure) = Self::outputs_finite(&sim.store) {
             // Undo in reverse, so that a reference listed twice gets its first old value back.
             for i in (0..vr.len()).rev() {
                 write(&mut sim.store, slots[i], old[i].expect("saved above"));
             }
             sim.outputs_stale = true;
-            return Some(Err(Failure::error(message)));
+            return Some(Err(failure));
         }
         Some(OK)
     }
@@ -269,15 +275,7 @@ impl<M: Model> Instance<M> {
         let computed = (retune || feeds_through) && matches!(sim.state, State::InitializationMode | State::StepComplete);
         if computed {
             model.as_ref().unwrap_or(&sim.model).update_outputs(&mut tentative, sim.time);
-            // Inputs and parameters are finite already, so any non-finite Real is an output.
-            if tentative.real().iter().any(|x| !x.is_finite()) {
-                let v = M::DESCRIPTION.variables.iter().find(|v| v.kind == Kind::Real && !tentative.real()[v.slot].is_finite()).expect("a non-finite Real");
-                return Err(Failure::error(format!(
-                    "rejected: with these values the output {} would be {}",
-                    v.name,
-                    tentative.real()[v.slot]
-                )));
-            }
+            Self::outputs_finite(&tentative)?;
         }
         sim.store = tentative;
         if let Some(model) = model {
