@@ -173,7 +173,18 @@ fn generate(model: &str, d: &Description, xml: &str, guid: &str) -> String {
     writeln!(w, "    fn real(&self) -> &[f64] {{ &self.real }}\n    fn real_mut(&mut self) -> &mut [f64] {{ &mut self.real }}").unwrap();
     writeln!(w, "    fn integer(&self) -> &[i32] {{ &self.integer }}\n    fn integer_mut(&mut self) -> &mut [i32] {{ &mut self.integer }}").unwrap();
     writeln!(w, "    fn boolean(&self) -> &[bool] {{ &self.boolean }}\n    fn boolean_mut(&mut self) -> &mut [bool] {{ &mut self.boolean }}\n}}").unwrap();
-    writeln!(w, "pub const DESCRIPTION: ModelDescription = ModelDescription {{ model_identifier: MODEL_IDENTIFIER, guid: GUID, xml: MODEL_DESCRIPTION_XML, variables: VARIABLES, variable, log_categories: LOG_CATEGORIES, default_stop_time: DEFAULT_STOP_TIME, default_step_size: DEFAULT_STEP_SIZE }};").unwrap();
+    let computed: Vec<String> = d
+        .variables
+        .iter()
+        .zip(0..)
+        .filter(|(v, _)| v.kind == "Real")
+        .enumerate()
+        .filter(|(_, (v, _))| v.causality == "output" || v.causality == "calculatedParameter")
+        .map(|(slot, _)| slot.to_string())
+        .collect();
+    writeln!(w, "/// Slots of the Reals the model computes (outputs and calculated parameters).").unwrap();
+    writeln!(w, "pub const COMPUTED_REALS: &[usize] = &[{}];", computed.join(", ")).unwrap();
+    writeln!(w, "pub const DESCRIPTION: ModelDescription = ModelDescription {{ model_identifier: MODEL_IDENTIFIER, guid: GUID, xml: MODEL_DESCRIPTION_XML, variables: VARIABLES, variable, computed_reals: COMPUTED_REALS, log_categories: LOG_CATEGORIES, default_stop_time: DEFAULT_STOP_TIME, default_step_size: DEFAULT_STEP_SIZE }};").unwrap();
     writeln!(w, "/// The variable with this value reference, if any.").unwrap();
     writeln!(w, "pub fn variable(value_reference: u32) -> Option<&'static Variable> {{\n    match value_reference {{").unwrap();
     for (k, v) in d.variables.iter().enumerate() {

@@ -56,9 +56,11 @@ impl<const N: usize> LowPass<N> {
         self.previous + (v - self.previous) * self.alpha
     }
 
-    /// After the step of size h from the sample where `command` was decided.
+    /// After the step of size h from the sample where `command` was decided. Without a filter
+    /// (time constant 0) the state is never read, and α stays 0.
     pub fn advance(&self, command: &Command<N>, h: f64, time_constant: f64) -> Self {
-        LowPass { previous: command.filtered, alpha: -(-h / time_constant).exp_m1() }
+        let alpha = if time_constant > 0.0 { -(-h / time_constant).exp_m1() } else { 0.0 };
+        LowPass { previous: command.filtered, alpha }
     }
 }
 

@@ -169,14 +169,15 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// Refuses a store whose outputs overflowed. Inputs and parameters are checked finite
-    /// before they are stored, so any non-finite Real is an output (or a calculated parameter).
+    /// Refuses a store whose computed Reals (outputs, calculated parameters) overflowed; inputs
+    /// and parameters are checked finite before they are stored.
     fn outputs_finite(store: &M::Store) -> Result<(), Failure> {
-        if store.real().iter().all(|x| x.is_finite()) {
+        let reals = store.real();
+        if M::DESCRIPTION.computed_reals.iter().all(|&slot| reals[slot].is_finite()) {
             return Ok(());
         }
-        let v = M::DESCRIPTION.variables.iter().find(|v| v.kind == Kind::Real && !store.real()[v.slot].is_finite()).expect("a non-finite Real");
-        Err(Failure::error(format!("rejected: with these values the output {} would be {}", v.name, store.real()[v.slot])))
+        let v = M::DESCRIPTION.variables.iter().find(|v| v.kind == Kind::Real && !reals[v.slot].is_finite()).expect("a non-finite Real");
+        Err(Failure::error(format!("rejected: with these values the output {} would be {}", v.name, reals[v.slot])))
     }
 
     /// The hot path of a master loop, a few inputs set between steps: written in place, with

@@ -54,6 +54,8 @@ pub struct ModelDescription {
     pub xml: &'static str,
     pub variables: &'static [Variable],
     pub variable: fn(u32) -> Option<&'static Variable>,
+    /// Store slots of the Reals the model computes: outputs and calculated parameters.
+    pub computed_reals: &'static [usize],
     pub log_categories: &'static [&'static str],
     pub default_stop_time: f64,
     pub default_step_size: f64,
