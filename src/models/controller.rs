@@ -4,7 +4,7 @@
 //! smooth start of the built-in reference.
 
 use super::codec::{StateReader, StateWriter};
-use super::{Model, StepRefusal};
+use super::{pair, torque_limit, two_link_arm, Model, StepRefusal};
 use crate::core::arm2::TwoLinkArm;
 use crate::core::control::{Command, ControlLaw, Controller, LowPass, TrackingGains};
 use crate::core::eso::{EsoGains, EsoState};
@@ -42,17 +42,9 @@ pub struct ArmController {
     last: Cell<Option<(Vector<2>, Command<2>)>>,
 }
 
-fn pair(store: &Store, slots: [usize; 2]) -> Vector<2> {
-    Vector::<2>::new(store.real[slots[0]], store.real[slots[1]])
-}
-
 fn configure(store: &Store) -> Result<(Controller<2, TwoLinkArm>, f64), String> {
     let r = &store.real;
-    let arm = TwoLinkArm {
-        m1: r[real::M1], m2: r[real::M2], l1: r[real::L1], l2: r[real::L2], r1: r[real::R1],
-        r2: r[real::R2], i1: r[real::I1], i2: r[real::I2], g: r[real::G],
-    };
-    arm.check()?;
+    let arm = two_link_arm(r, [real::M1, real::M2, real::L1, real::L2, real::R1, real::R2, real::I1, real::I2, real::G])?;
     // The step limit of a triple pole at −ω is exactly 2/ω; computing it from the (defective)
     // companion matrix's eigenvalues would be off by ~0.1 %.
     let (observer, step_limit) = match store.integer[integer::OBSERVER_FORM] {
@@ -72,15 +64,7 @@ fn configure(store: &Store) -> Result<(Controller<2, TwoLinkArm>, f64), String> 
         3 => ControlLaw::Proposed,
         other => return Err(format!("law = {other} is not CTC (1), CTC_ESO (2) or Proposed (3)")),
     };
-    let torque_limit = if store.boolean[boolean::SATURATE] {
-        let limit = pair(store, real::TAU_MAX);
-        if limit.iter().any(|&l| l <= 0.0) {
-            return Err(format!("tau_max = [{}, {}] must be positive to saturate", limit[0], limit[1]));
-        }
-        Some(limit)
-    } else {
-        None
-    };
+    let torque_limit = torque_limit(store.boolean[boolean::SATURATE], pair(r, real::TAU_MAX), "tau_max")?;
     let controller = Controller { arm, law, tracking, observer, filter_time_constant: r[real::TAU_F], torque_limit };
     Ok((controller, step_limit))
 }
@@ -91,9 +75,9 @@ impl ArmController {
             Source::Paper(blend) if blend.duration > 0.0 => blend.at(time),
             Source::Paper(_) => PaperTrajectory.at(time),
             Source::External => Reference {
-                position: pair(store, real::Q_REF),
-                velocity: pair(store, real::QDOT_REF),
-                acceleration: pair(store, real::QDDOT_REF),
+                position: pair(&store.real, real::Q_REF),
+                velocity: pair(&store.real, real::QDOT_REF),
+                acceleration: pair(&store.real, real::QDDOT_REF),
             },
         }
     }
@@ -119,7 +103,7 @@ impl ArmController {
     /// The command to step with: the one behind the outputs the master read (the torque it
     /// applied), or, after a restored state, the same rebuilt from that torque.
     fn applied_command(&self, store: &Store) -> Option<Command<2>> {
-        let (q, tau) = (pair(store, real::Q), pair(store, real::TAU));
+        let (q, tau) = (pair(&store.real, real::Q), pair(&store.real, real::TAU));
         match self.last.get() {
             Some((x1, command)) if x1 == q && command.torque == tau => Some(command),
             _ => self.core.applied(&self.eso, &q, &tau, &self.low_pass),
@@ -137,7 +121,7 @@ impl Model for ArmController {
 
     fn initial(store: &Store, time: f64) -> Self {
         // x̂1(0) = q(0), x̂2(0) = 0, ζ̂(0) = 0, with q(0) the measurement when initialisation ends.
-        let q = pair(store, real::Q);
+        let q = pair(&store.real, real::Q);
         Self::from_parts(store, EsoState::start(&q), LowPass::start(), (q, time)).expect("the FMI layer only passes checked values")
     }
 
@@ -146,7 +130,7 @@ impl Model for ArmController {
     }
 
     fn update_outputs(&self, store: &mut Store, time: f64) {
-        let q = pair(store, real::Q);
+        let q = pair(&store.real, real::Q);
         let reference = self.reference(store, time);
         let command = self.core.command(&self.eso, &q, &reference, &self.low_pass);
         // M(x1) is positive definite for every checked model; NaN would be refused by the layer.
@@ -182,7 +166,7 @@ impl Model for ArmController {
                 self.step_limit, o.a1, o.a2, o.a3, 2.0 / h
             )));
         }
-        let q = pair(store, real::Q);
+        let q = pair(&store.real, real::Q);
         // The torque held over this step is the one the outputs hold at this point (eq. 16).
         let command = self.applied_command(store);
         match command.map(|c| (c, self.core.observe(&self.eso, &q, &c, h))) {

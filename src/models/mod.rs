@@ -7,8 +7,36 @@ pub mod description;
 pub mod pass_through;
 pub mod plant;
 
+use crate::core::arm2::TwoLinkArm;
+use crate::core::Vector;
 use codec::{StateReader, StateWriter};
 use description::{ModelDescription, ValueStore};
+
+/// The two Reals at these store slots (a per-joint parameter or signal).
+pub(crate) fn pair(reals: &[f64], slots: [usize; 2]) -> Vector<2> {
+    Vector::<2>::new(reals[slots[0]], reals[slots[1]])
+}
+
+/// The 2-DOF arm whose m1, m2, l1, l2, r1, r2, I1, I2, g sit at these store slots, checked.
+pub(crate) fn two_link_arm(reals: &[f64], [m1, m2, l1, l2, r1, r2, i1, i2, g]: [usize; 9]) -> Result<TwoLinkArm, String> {
+    let arm = TwoLinkArm {
+        m1: reals[m1], m2: reals[m2], l1: reals[l1], l2: reals[l2], r1: reals[r1],
+        r2: reals[r2], i1: reals[i1], i2: reals[i2], g: reals[g],
+    };
+    arm.check()?;
+    Ok(arm)
+}
+
+/// Per-joint torque limits when `enabled`; `name` is the limit's variable, for the message.
+pub(crate) fn torque_limit(enabled: bool, limit: Vector<2>, name: &str) -> Result<Option<Vector<2>>, String> {
+    if !enabled {
+        return Ok(None);
+    }
+    if limit.iter().any(|&l| l <= 0.0) {
+        return Err(format!("{name} = [{}, {}] must be positive to saturate", limit[0], limit[1]));
+    }
+    Ok(Some(limit))
+}
 
 /// Why a model refused a step; the model is left at its last good state.
 #[derive(Debug, Clone, PartialEq)]

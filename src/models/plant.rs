@@ -2,7 +2,7 @@
 //! integrated by RK4 substeps between communication points with the torque held.
 
 use super::codec::{StateReader, StateWriter};
-use super::{Model, StepRefusal};
+use super::{pair, torque_limit, two_link_arm, Model, StepRefusal};
 use crate::core::arm2::TwoLinkArm;
 use crate::core::plant::{ArmState, Plant, PlantError};
 use crate::core::sensor::{clip, NoiseSource, PositionSensor};
@@ -41,23 +41,15 @@ pub struct ArmPlant {
     measured: Vector<2>,
 }
 
-fn pair(store: &Store, slots: [usize; 2]) -> Vector<2> {
-    Vector::<2>::new(store.real[slots[0]], store.real[slots[1]])
-}
-
 fn configure(store: &Store) -> Result<(PaperPlant, Instruments), String> {
     let r = &store.real;
-    let arm = TwoLinkArm {
-        m1: r[real::M1], m2: r[real::M2], l1: r[real::L1], l2: r[real::L2], r1: r[real::R1],
-        r2: r[real::R2], i1: r[real::I1], i2: r[real::I2], g: r[real::G],
-    };
-    arm.check()?;
+    let arm = two_link_arm(r, [real::M1, real::M2, real::L1, real::L2, real::R1, real::R2, real::I1, real::I2, real::G])?;
     let fault = match store.integer[integer::FAULT] {
         0 => PaperFault::None,
-        1 => PaperFault::Incipient(FaultTiming { onset: pair(store, real::INCIPIENT_TF), rate: pair(store, real::INCIPIENT_RATE) }),
+        1 => PaperFault::Incipient(FaultTiming { onset: pair(&store.real, real::INCIPIENT_TF), rate: pair(&store.real, real::INCIPIENT_RATE) }),
         2 => PaperFault::Abrupt {
-            timing: FaultTiming { onset: pair(store, real::ABRUPT_TF), rate: pair(store, real::ABRUPT_RATE) },
-            theta: pair(store, real::ABRUPT_THETA),
+            timing: FaultTiming { onset: pair(&store.real, real::ABRUPT_TF), rate: pair(&store.real, real::ABRUPT_RATE) },
+            theta: pair(&store.real, real::ABRUPT_THETA),
         },
         other => return Err(format!("fault = {other} is not none (0), incipient (1) or abrupt (2)")),
     };
@@ -65,18 +57,10 @@ fn configure(store: &Store) -> Result<(PaperPlant, Instruments), String> {
         friction: store.boolean[boolean::FRICTION],
         disturbance: store.boolean[boolean::DISTURBANCE],
         fault,
-        fault_scale: pair(store, real::FAULT_SCALE),
+        fault_scale: pair(&store.real, real::FAULT_SCALE),
     };
-    let torque_limit = if store.boolean[boolean::ACTUATOR_SATURATE] {
-        let limit = pair(store, real::ACTUATOR_TAU_MAX);
-        if limit.iter().any(|&l| l <= 0.0) {
-            return Err(format!("actuator.tau_max = [{}, {}] must be positive to saturate", limit[0], limit[1]));
-        }
-        Some(limit)
-    } else {
-        None
-    };
-    let sensor = PositionSensor { noise_std: pair(store, real::SENSOR_NOISE_STD), resolution: pair(store, real::SENSOR_RESOLUTION) };
+    let torque_limit = torque_limit(store.boolean[boolean::ACTUATOR_SATURATE], pair(r, real::ACTUATOR_TAU_MAX), "actuator.tau_max")?;
+    let sensor = PositionSensor { noise_std: pair(&store.real, real::SENSOR_NOISE_STD), resolution: pair(&store.real, real::SENSOR_RESOLUTION) };
     Ok((Plant { arm, uncertainty, max_substep: MAX_SUBSTEP }, Instruments { sensor, torque_limit }))
 }
 
@@ -103,7 +87,7 @@ impl Model for ArmPlant {
 
     fn initial(store: &Store, _time: f64) -> Self {
         let (plant, instruments) = configure(store).expect("the FMI layer only passes checked values");
-        let state = ArmState { q: pair(store, real::Q0), qdot: pair(store, real::QDOT0) };
+        let state = ArmState { q: pair(&store.real, real::Q0), qdot: pair(&store.real, real::QDOT0) };
         let mut model = ArmPlant { plant, instruments, state, noise: NoiseSource::new(seed(store)), measured: state.q };
         // The first draw belongs to t = start.
         model.read_sensor();
@@ -127,7 +111,7 @@ impl Model for ArmPlant {
     }
 
     fn do_step(&mut self, store: &Store, time: f64, h: f64) -> Result<(), StepRefusal> {
-        let command = pair(store, real::TAU);
+        let command = pair(&store.real, real::TAU);
         let tau = self.instruments.torque_limit.as_ref().map_or(command, |limit| clip(&command, limit));
         match self.plant.advance(time, h, &self.state, &tau) {
             Ok(next) => {
