@@ -2,8 +2,11 @@
 //! paper's 30 s closed loop on the core. `bash scripts/bench.sh` turns the medians into
 //! bench/RESULTS.md.
 
+#[path = "../tests/common/mod.rs"]
+mod common;
+
+use common::callbacks;
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use fmi_sys::fmi2::logger::callback_logger_handler;
 use fmi_sys::fmi2::*;
 use ftc_fmu::core::arm2::TwoLinkArm;
 use ftc_fmu::core::closed_loop;
@@ -58,16 +61,6 @@ fn instantiate(guid: &str, name: &str, callbacks: &fmi2CallbackFunctions) -> fmi
         fmi2EnterInitializationMode(c);
         fmi2ExitInitializationMode(c);
         c
-    }
-}
-
-fn callbacks() -> fmi2CallbackFunctions {
-    fmi2CallbackFunctions {
-        logger: Some(callback_logger_handler),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
     }
 }
 
