@@ -70,7 +70,9 @@ fn vr(d: &ftc_fmu::models::description::ModelDescription, names: &[&str]) -> Vec
 
 fn controller(c: &mut Criterion) {
     let mut g = c.benchmark_group("controller");
-    let core = controller_core();
+    // Parameters arrive at run time in any real use (the FMU reads them from its store); kept
+    // opaque here too, so that the optimiser cannot fold the paper's constants into the core.
+    let core = black_box(controller_core());
     let measurements = Measurements::new();
     // Time and state live outside the closures: criterion calls them several times.
     let (mut eso, mut t, mut k) = (EsoState::start(&measurements.at(0)), 0.0, 0);
@@ -105,7 +107,7 @@ fn controller(c: &mut Criterion) {
 
 fn plant(c: &mut Criterion) {
     let mut g = c.benchmark_group("plant");
-    let core = plant_core();
+    let core = black_box(plant_core());
     let arm = TwoLinkArm::PAPER;
     let (mut x, mut t) = (ArmState { q: Vector::<2>::zeros(), qdot: Vector::<2>::zeros() }, 0.0);
     g.bench_function("core_step", |b| {
@@ -146,9 +148,9 @@ fn plant(c: &mut Criterion) {
 fn closed_loop_30s(c: &mut Criterion) {
     let mut g = c.benchmark_group("closed_loop");
     g.sample_size(10);
-    let controller = controller_core();
+    let controller = black_box(controller_core());
     for (name, fault) in [("core_30s_case1", PaperFault::INCIPIENT), ("core_30s_case2", PaperFault::ABRUPT)] {
-        let plant = Plant { uncertainty: PaperUncertainty::new(fault), ..plant_core() };
+        let plant = black_box(Plant { uncertainty: PaperUncertainty::new(fault), ..plant_core() });
         g.bench_function(name, |b| {
             b.iter(|| black_box(closed_loop::tracking_rmse(&plant, &controller, &PaperTrajectory, H, 30.0, 3.0).unwrap()))
         });
