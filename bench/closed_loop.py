@@ -35,9 +35,7 @@ def pass_through_loop():
     """master.run_loop over two PassThrough instances, reading 8 and 12 outputs like the arm loop."""
     ctrl, plant = master.Slave(PASS_THROUGH, "controller"), master.Slave(PASS_THROUGH, "plant")
     for s in (ctrl, plant):
-        s.fmu.setupExperiment(startTime=0.0, stopTime=STOP)
-        s.fmu.enterInitializationMode()
-        s.fmu.exitInitializationMode()
+        s.initialise(stop_time=STOP)
     u = ["u[1]", "u[2]"]
     master.run_loop(ctrl, plant, plant.vrs([f"y[{i}]" for i in range(1, 9)]), ctrl.vrs(u),
                     ctrl.vrs([f"y[{i}]" for i in range(1, 13)]), plant.vrs(u), H, int(round(STOP / H)))

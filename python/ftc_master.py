@@ -87,6 +87,14 @@ class Slave:
             else:
                 raise TypeError(f"{name}: type {v.type} is not supported")
 
+    def initialise(self, values: dict | None = None, start_time: float = 0.0, stop_time: float | None = None):
+        """Sets up the experiment, sets `values` and passes through initialisation: ready to step."""
+        self.fmu.setupExperiment(startTime=start_time, stopTime=stop_time)
+        self.set(values or {})
+        self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+        return self
+
     def free(self):
         """Terminates where the instance is stepping (after an error only freeing is legal) and frees it."""
         try:

@@ -28,7 +28,7 @@ fn fmus_through_the_c_abi_equal_the_core_loop_bit_for_bit() {
             assert_eq!(unsafe { ftc_fmu::fmi2::fmi2ExitInitializationMode(f.c) }, OK);
         }
         let mut via_fmus = Vec::new();
-        closed_loop(&controller, &plant, h, steps, |_, q, tau| via_fmus.push([q[0], q[1], tau[0], tau[1]]));
+        closed_loop(&controller, &plant, 0.0, h, steps, |_, q, tau| via_fmus.push([q[0], q[1], tau[0], tau[1]]));
 
         let core_plant = Plant { arm: TwoLinkArm::PAPER, uncertainty: PaperUncertainty::new(PaperFault::ABRUPT), max_substep: MAX_SUBSTEP };
         let core_controller = Controller::paper(law);

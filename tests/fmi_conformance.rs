@@ -13,21 +13,10 @@ fn state(f: &Fmu) -> State {
     unsafe { testing::state(f.c) }
 }
 
-/// Runs the paper's loop for `steps` samples of 1 ms from the instances' current time `t0` and
-/// returns every sample of q and tau.
+/// Every sample of q and tau of the paper's loop, 1 ms apart, from the instances' time `t0`.
 fn run(controller: &Fmu, plant: &Fmu, t0: f64, steps: usize) -> Vec<[f64; 4]> {
     let mut out = Vec::new();
-    let mut t = t0;
-    for _ in 0..steps {
-        let q = plant.get_real(&["q[1]", "q[2]"]);
-        assert_eq!(controller.set_real(&["q[1]", "q[2]"], &q), OK);
-        let tau = controller.get_real(&["tau[1]", "tau[2]"]);
-        out.push([q[0], q[1], tau[0], tau[1]]);
-        assert_eq!(plant.set_real(&["tau[1]", "tau[2]"], &tau), OK);
-        assert_eq!(controller.step(t, 1e-3), OK, "{}", last_message(&controller.name));
-        assert_eq!(plant.step(t, 1e-3), OK, "{}", last_message(&plant.name));
-        t += 1e-3;
-    }
+    closed_loop(controller, plant, t0, 1e-3, steps, |_, q, tau| out.push([q[0], q[1], tau[0], tau[1]]));
     out
 }
 

@@ -300,14 +300,19 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUst
     call(c, Function::GetFMUstate, String::new, |s| {
         let slot = state.as_mut().ok_or_else(|| Failure::error("FMUstate is NULL"))?;
         let saved = SavedState { guid: s.guid(), simulation: s.snapshot() };
-        // A non-NULL *FMUstate is a state to overwrite (the standard's reuse rule).
-        match (*slot as *mut SavedState).as_mut() {
-            Some(existing) if existing.guid == saved.guid => *existing = saved,
-            Some(_) => return Err(Failure::error("*FMUstate holds a state of another model; pass NULL to get a new one")),
-            None => *slot = Box::into_raw(Box::new(saved)) as fmi2FMUstate,
-        }
-        Ok(fmi2Status_fmi2OK)
+        put_state(slot, saved)
     })
+}
+
+/// Hands `saved` to the host through `*slot`: a non-NULL `*slot` is a state of ours to
+/// overwrite (the standard's reuse rule), NULL gets a new one.
+unsafe fn put_state(slot: &mut fmi2FMUstate, saved: SavedState) -> Outcome {
+    match (*slot as *mut SavedState).as_mut() {
+        Some(existing) if existing.guid == saved.guid => *existing = saved,
+        Some(_) => return Err(Failure::error("*FMUstate holds a state of another model; pass NULL to get a new one")),
+        None => *slot = Box::into_raw(Box::new(saved)) as fmi2FMUstate,
+    }
+    Ok(fmi2Status_fmi2OK)
 }
 
 unsafe fn saved<'a>(s: &dyn Slave, state: fmi2FMUstate) -> Result<&'a SavedState, Failure> {
@@ -368,12 +373,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, bytes: *const
         let slot = state.as_mut().ok_or_else(|| Failure::error("FMUstate is NULL"))?;
         let input = slice(bytes as *const u8, size, "serializedState[]")?;
         let saved = SavedState { guid: s.guid(), simulation: s.deserialize(input)? };
-        match (*slot as *mut SavedState).as_mut() {
-            Some(existing) if existing.guid == saved.guid => *existing = saved,
-            Some(_) => return Err(Failure::error("*FMUstate holds a state of another model; pass NULL to get a new one")),
-            None => *slot = Box::into_raw(Box::new(saved)) as fmi2FMUstate,
-        }
-        Ok(fmi2Status_fmi2OK)
+        put_state(slot, saved)
     })
 }
 

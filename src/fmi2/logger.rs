@@ -83,7 +83,7 @@ impl Logger {
 
     /// fmi2SetDebugLogging: with no categories, all of them; otherwise the named ones. Errors stay
     /// on. Returns the first unknown name, and changes nothing then.
-    pub fn set_debug_logging<'a>(&mut self, on: bool, names: impl Iterator<Item = &'a str> + Clone) -> Result<(), String> {
+    pub fn set_debug_logging<'a>(&mut self, on: bool, names: impl Iterator<Item = &'a str>) -> Result<(), String> {
         let mut selected = 0u8;
         let mut any = false;
         for name in names {

@@ -148,9 +148,10 @@ impl Drop for Fmu {
     }
 }
 
-/// The paper's loop through the C ABI: get q, set q, get tau, set tau, step both.
-pub fn closed_loop(controller: &Fmu, plant: &Fmu, h: f64, steps: usize, mut each: impl FnMut(usize, &[f64], &[f64])) {
-    let mut t = 0.0;
+/// The paper's loop through the C ABI from the instances' time `start`: get q, set q, get tau,
+/// set tau, step both; `each` sees samples 0..=steps (the last one is not stepped).
+pub fn closed_loop(controller: &Fmu, plant: &Fmu, start: f64, h: f64, steps: usize, mut each: impl FnMut(usize, &[f64], &[f64])) {
+    let mut t = start;
     for k in 0..=steps {
         let q = plant.get_real(&["q[1]", "q[2]"]);
         assert_eq!(controller.set_real(&["q[1]", "q[2]"], &q), OK);

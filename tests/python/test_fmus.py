@@ -130,9 +130,7 @@ def test_tau_is_computed_from_the_q_just_set():
     (eq. 16) evaluated on that q and the observer state there."""
     c = Slave(CONTROLLER_FMU, "controller")
     try:
-        c.fmu.setupExperiment(startTime=0.0)
-        c.fmu.enterInitializationMode()
-        c.fmu.exitInitializationMode()  # x_hat = (q(0) = 0, 0, 0)
+        c.initialise()  # x_hat = (q(0) = 0, 0, 0)
         q = np.array([0.01, -0.02])
         c.fmu.setReal(c.vrs(["q[1]", "q[2]"]), list(q))
         tau = np.array(c.fmu.getReal(c.vrs(["tau[1]", "tau[2]"])))

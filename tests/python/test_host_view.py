@@ -63,12 +63,7 @@ def recorder():
 
 
 def ready(fmu, name, logger=None, **values):
-    s = Slave(fmu, name, logger=logger.callbacks if logger else None)
-    s.fmu.setupExperiment(startTime=0.0)
-    s.set(values)
-    s.fmu.enterInitializationMode()
-    s.fmu.exitInitializationMode()
-    return s
+    return Slave(fmu, name, logger=logger.callbacks if logger else None).initialise(values)
 
 
 def test_illegal_sequences_raise_instead_of_crashing(recorder):
@@ -145,11 +140,8 @@ def test_reset_replays_like_a_fresh_instance():
     first = _trajectory(c, p, 0.0, 300)
     for s in (c, p):
         s.fmu.reset()
-        s.fmu.setupExperiment(startTime=0.0)
-    p.set({"fault": 1})
-    for s in (c, p):
-        s.fmu.enterInitializationMode()
-        s.fmu.exitInitializationMode()
+    c.initialise()
+    p.initialise({"fault": 1})
     assert np.array_equal(_trajectory(c, p, 0.0, 300), first)
     c.free()
     p.free()

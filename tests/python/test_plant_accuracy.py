@@ -34,10 +34,7 @@ def reference_run(case):
 def fmu_run(case):
     plant = Slave(PLANT_FMU, "plant")
     try:
-        plant.fmu.setupExperiment(startTime=0.0)
-        plant.set({"fault": FAULTS[case]})
-        plant.fmu.enterInitializationMode()
-        plant.fmu.exitInitializationMode()
+        plant.initialise({"fault": FAULTS[case]})
         vr_out, vr_tau = plant.vrs(["q[1]", "q[2]", "qdot[1]", "qdot[2]"]), plant.vrs(["tau[1]", "tau[2]"])
         qs = []
         for k in range(int(round(STOP / H)) + 1):

@@ -45,12 +45,7 @@ def test_quantised_readings_are_multiples_of_the_resolution():
 
 
 def _noisy_plant(name):
-    p = Slave(PLANT_FMU, name)
-    p.fmu.setupExperiment(startTime=0.0)
-    p.set({"fault": 2, "sensor.noise_std[1]": 1e-4, "sensor.noise_std[2]": 1e-4, "sensor.seed": 3})
-    p.fmu.enterInitializationMode()
-    p.fmu.exitInitializationMode()
-    return p
+    return Slave(PLANT_FMU, name).initialise({"fault": 2, "sensor.noise_std[1]": 1e-4, "sensor.noise_std[2]": 1e-4, "sensor.seed": 3})
 
 
 def _record(p, t0, steps):
@@ -81,11 +76,7 @@ def test_noise_replays_bit_exactly_after_a_state_restore():
 
 def test_the_plants_actuators_clip_the_torque():
     def after_one_step(values, tau):
-        p = Slave(PLANT_FMU, "actuator")
-        p.fmu.setupExperiment(startTime=0.0)
-        p.set(values)
-        p.fmu.enterInitializationMode()
-        p.fmu.exitInitializationMode()
+        p = Slave(PLANT_FMU, "actuator").initialise(values)
         p.fmu.setReal(p.vrs(["tau[1]", "tau[2]"]), tau)
         p.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.01)
         q = p.fmu.getReal(p.vrs(["q[1]", "q[2]"]))
@@ -130,11 +121,7 @@ def test_the_ramp_starts_at_the_measured_q_and_joins_the_paper_trajectory():
 
 
 def test_the_low_pass_advances_once_per_step_however_often_tau_is_read():
-    c = Slave(CONTROLLER_FMU, "lpf")
-    c.fmu.setupExperiment(startTime=0.0)
-    c.set({"tau_f": 0.02})
-    c.fmu.enterInitializationMode()
-    c.fmu.exitInitializationMode()
+    c = Slave(CONTROLLER_FMU, "lpf").initialise({"tau_f": 0.02})
     taus = []
     for k in range(5):
         c.fmu.setReal(c.vrs(["q[1]", "q[2]"]), [1e-4 * (k + 1), 0.0])
