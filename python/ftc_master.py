@@ -1,6 +1,6 @@
 """A plain fixed-step co-simulation master for the ftc-fmu FMUs, driven through fmpy.
 
-At each communication point t_k (EQUATIONS.md, "How the paper's numbers are computed"):
+At each communication point t_k (docs/equations.md, "The master loop"):
 get plant q -> set controller q -> get controller tau -> set plant tau -> doStep both to t_k + h.
 The reproduction script and the tests use this module, as a user's own script would.
 """

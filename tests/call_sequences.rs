@@ -6,6 +6,7 @@ use common::*;
 use fmi_sys::fmi2::*;
 use ftc_fmu::fmi2::testing;
 use ftc_fmu::fmi2::*;
+use ftc_fmu::models::description::Kind;
 use proptest::prelude::*;
 use std::ptr;
 
@@ -25,6 +26,26 @@ enum Op {
     Serialize,
     Status,
     CancelStep,
+    /// Deserializes the saved state with one field rewritten and its checksum recomputed; when
+    /// accepted, it becomes the saved state.
+    Craft(Patch),
+}
+
+#[derive(Debug, Clone)]
+enum Patch {
+    State(u16),
+    Real(usize, f64),
+    Integer(usize, i32),
+    StopTime(f64),
+}
+
+fn patch() -> impl Strategy<Value = Patch> {
+    prop_oneof![
+        (0u32..11).prop_map(|bit| Patch::State(if bit == 10 { 0 } else { 1 << bit })),
+        (0usize..40, prop_oneof![value(), Just(-1e3), Just(1e308), Just(1e-103), Just(5e-324)]).prop_map(|(k, v)| Patch::Real(k, v)),
+        (0usize..6, -2..9i32).prop_map(|(k, v)| Patch::Integer(k, v)),
+        prop_oneof![Just(f64::NAN), Just(-1.0), Just(1e300), 0.0..2.0f64].prop_map(Patch::StopTime),
+    ]
 }
 
 fn value() -> impl Strategy<Value = f64> {
@@ -49,6 +70,7 @@ fn op() -> impl Strategy<Value = Op> {
         Just(Op::Serialize),
         Just(Op::Status),
         Just(Op::CancelStep),
+        patch().prop_map(Op::Craft),
     ]
 }
 
@@ -68,6 +90,7 @@ fn function_of(op: &Op) -> Function {
         Op::Serialize => Function::SerializedFMUstateSize,
         Op::Status => Function::GetRealStatus,
         Op::CancelStep => Function::CancelStep,
+        Op::Craft(_) => Function::DeSerializeFMUstate,
     }
 }
 
@@ -84,8 +107,23 @@ fn after_ok(op: &Op, before: State, saved: Option<State>) -> State {
     }
 }
 
+/// The saved state's bytes with `patch` applied and the checksum recomputed, and the instance
+/// state they claim; serialized through `helper`, another instance of the same model.
+fn crafted(helper: &Fmu, saved: fmi2FMUstate, saved_state: State, patch: &Patch) -> (Vec<u8>, Option<State>) {
+    let bytes = Crafted::open(serialize(helper, saved));
+    let count = |kind: Kind| helper.which.description().variables.iter().filter(|v| v.kind == kind).count();
+    let integers = count(Kind::Integer) + count(Kind::Enumeration);
+    match *patch {
+        Patch::State(code) => (bytes.state_code(code).seal(), State::ALL.into_iter().find(|s| *s as u16 == code)),
+        Patch::Real(k, x) => (bytes.real(k % count(Kind::Real), x).seal(), Some(saved_state)),
+        Patch::Integer(k, x) => (bytes.integer(k % integers, x).seal(), Some(saved_state)),
+        Patch::StopTime(t) => (bytes.stop_time(Some(t)).seal(), Some(saved_state)),
+    }
+}
+
 fn check_sequence(which: Which, ops: Vec<Op>) -> Result<(), TestCaseError> {
     let f = Fmu::new(which, &format!("proptest-{which:?}"));
+    let helper = Fmu::new(which, &format!("proptest-helper-{which:?}"));
     let mut saved: Option<(fmi2FMUstate, State)> = None;
     let mut time = 0.0f64;
     for op in &ops {
@@ -127,6 +165,20 @@ fn check_sequence(which: Which, ops: Vec<Op>) -> Result<(), TestCaseError> {
                     fmi2GetRealStatus(f.c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut t)
                 }
                 Op::CancelStep => fmi2CancelStep(f.c),
+                Op::Craft(ref patch) => match saved {
+                    None => deserialize(&f, &[]).0,
+                    Some((old, saved_state)) => {
+                        let (bytes, claimed) = crafted(&helper, old, saved_state, patch);
+                        let (status, new) = deserialize(&f, &bytes);
+                        if status == OK {
+                            let claimed = claimed.expect("an accepted state claims a known instance state");
+                            prop_assert!(Function::GetFMUstate.allowed_in(claimed), "accepted a state claiming {claimed:?}");
+                            free_state(&helper, old);
+                            saved = Some((new, claimed));
+                        }
+                        status
+                    }
+                },
             }
         };
         let after = unsafe { testing::state(f.c) };

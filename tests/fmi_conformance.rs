@@ -286,7 +286,7 @@ fn a_step_beyond_the_observers_euler_limit_is_discarded_and_the_state_kept() {
     let before = f.get_real(&["q_hat[1]", "qdot_hat[1]", "zeta_hat[1]"]);
     assert_eq!(f.step(0.0, 0.01), DISCARD);
     let m = last_message("rule5-euler");
-    assert!(m.contains("exceeds the forward-Euler stability limit 2.98") && m.contains("e-3 s"), "{m}");
+    assert!(m.contains("exceeds the forward-Euler stability limit 0.00298") && m.contains(" s of the observer"), "{m}");
     assert_eq!(state(&f), State::StepFailed);
     assert_eq!(f.get_real(&["q_hat[1]", "qdot_hat[1]", "zeta_hat[1]"]), before);
     let mut t = -1.0;
@@ -302,7 +302,7 @@ fn a_bandwidth_observer_beyond_its_euler_limit_names_the_bound_on_omega_o() {
     assert_eq!(f.get_real(&["eso_gain[1]"]), vec![7500.0]);
     assert_eq!(f.step(0.0, 1e-3), DISCARD);
     let m = last_message("rule5-bandwidth");
-    assert!(m.contains("stability limit 8.000000e-4 s") && m.contains("omega_o must stay below 2/h = 2000"), "{m}");
+    assert!(m.contains("stability limit 0.0008 s") && m.contains("omega_o must stay below 2/h = 2000 rad/s"), "{m}");
 }
 
 #[test]
@@ -344,31 +344,6 @@ fn debug_logging_honours_categories_and_rejects_unknown_ones() {
 }
 
 // Rule 7 ------------------------------------------------------------------------------------
-
-fn get_state(f: &Fmu) -> fmi2FMUstate {
-    let mut s: fmi2FMUstate = ptr::null_mut();
-    assert_eq!(unsafe { fmi2GetFMUstate(f.c, &mut s) }, OK);
-    s
-}
-
-fn serialize(f: &Fmu, s: fmi2FMUstate) -> Vec<u8> {
-    let mut size = 0;
-    assert_eq!(unsafe { fmi2SerializedFMUstateSize(f.c, s, &mut size) }, OK);
-    let mut bytes = vec![0u8; size];
-    assert_eq!(unsafe { fmi2SerializeFMUstate(f.c, s, bytes.as_mut_ptr() as *mut fmi2Byte, size) }, OK);
-    bytes
-}
-
-fn deserialize(f: &Fmu, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate) {
-    let mut s: fmi2FMUstate = ptr::null_mut();
-    let status = unsafe { fmi2DeSerializeFMUstate(f.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s) };
-    (status, s)
-}
-
-fn free_state(f: &Fmu, mut s: fmi2FMUstate) {
-    assert_eq!(unsafe { fmi2FreeFMUstate(f.c, &mut s) }, OK);
-    assert!(s.is_null());
-}
 
 #[test]
 fn a_state_saved_at_5_s_replays_bit_identically_in_the_same_and_a_fresh_instance() {
@@ -456,7 +431,9 @@ fn a_panic_is_caught_logged_and_returned_as_fatal() {
     let f = Fmu::ready(Which::Controller, "rule9");
     let status = unsafe { testing::guarded(f.c, Function::GetReal, || panic!("index out of range at 100%")) };
     assert_eq!(status, FATAL);
-    assert_eq!(last_message("rule9"), "fmi2GetReal: internal error, the instance is unusable: index out of range at 100%");
+    // The message and where it was raised reach the host's logger (and nothing its stderr).
+    let m = last_message("rule9");
+    assert!(m.starts_with("fmi2GetReal: internal error, the instance is unusable: index out of range at 100% (at tests/fmi_conformance.rs:"), "{m}");
     assert_eq!(f.step(0.0, 1e-3), ERROR, "a fatal instance refuses work");
 }
 

@@ -1,6 +1,7 @@
 //! The paper's 2-DOF planar arm (eq. 2, Table 1).
 
 use super::manipulator::{Manipulator, Matrix, Vector};
+use super::num::Num;
 
 /// Link masses, lengths, centre-of-mass distances (r_i = lc_i), inertias and gravity.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -34,11 +35,30 @@ impl TwoLinkArm {
         ];
         for (name, value) in named {
             if !(value > 0.0 && value.is_finite()) {
-                return Err(format!("{name} = {value} must be positive and finite"));
+                return Err(format!("{name} = {} must be positive and finite", Num(value)));
             }
         }
         if !(self.g >= 0.0 && self.g.is_finite()) {
-            return Err(format!("g = {} must be non-negative and finite", self.g));
+            return Err(format!("g = {} must be non-negative and finite", Num(self.g)));
+        }
+        let gravity_bound = self.g * (self.m1 * self.r1 + self.m2 * (self.l1 + self.r2));
+        if !(gravity_bound.is_finite() && (self.m2 * self.l1 * self.r2).is_finite()) {
+            return Err(format!("the gravity and Coriolis torques of these parameters overflow (g (m1 r1 + m2 (l1 + r2)) = {})", Num(gravity_bound)));
+        }
+        // M is affine in cos q2 and det M = M11 M22 − M12² is concave in it, so M is positive
+        // definite for every q exactly when it is at cos q2 = 1 and cos q2 = −1.
+        for q2 in [0.0, std::f64::consts::PI] {
+            let m = self.inertia(&Vector::<2>::new(0.0, q2));
+            // Subnormal entries or pivots would factorise without the precision a solve needs.
+            let factorises = m.diagonal().iter().all(|d| d.is_normal())
+                && m.cholesky().is_some_and(|c| c.l().diagonal().iter().all(|d| d.is_normal()));
+            if !(m.iter().all(|x| x.is_finite()) && factorises) {
+                return Err(format!(
+                    "with these masses, lengths and inertias M(q) is not a finite, well-scaled positive definite matrix at q2 = {}: \
+                     M = [[{}, {}], [{}, {}]]",
+                    Num(q2), Num(m[(0, 0)]), Num(m[(0, 1)]), Num(m[(1, 0)]), Num(m[(1, 1)])
+                ));
+            }
         }
         Ok(())
     }
@@ -49,7 +69,7 @@ impl Manipulator<2> for TwoLinkArm {
         let Self { m1, m2, l1, r1, r2, i1, i2, .. } = *self;
         let c2 = q[1].cos();
         let m11 = m1 * r1 * r1 + m2 * (l1 * l1 + r2 * r2 + 2.0 * l1 * r2 * c2) + i1 + i2;
-        // The paper prints m1 r2² here; m2 r2² is the physically consistent term (EQUATIONS.md).
+        // The paper prints m1 r2² here; m2 r2² is the physically consistent term (docs/equations.md).
         let m12 = m2 * r2 * r2 + m2 * l1 * r2 * c2 + i2;
         let m22 = m2 * r2 * r2 + i2;
         Matrix::<2>::new(m11, m12, m12, m22)
@@ -122,5 +142,9 @@ mod tests {
         assert!(TwoLinkArm { m2: 0.0, ..ARM }.check().unwrap_err().contains("m2"));
         assert!(TwoLinkArm { i1: f64::NAN, ..ARM }.check().unwrap_err().contains("I1"));
         assert!(TwoLinkArm { g: -1.0, ..ARM }.check().is_err());
+        // Positive but so small that M(q) underflows to zero, or so large that it overflows.
+        assert!(TwoLinkArm { m1: 5e-324, m2: 5e-324, i1: 5e-324, i2: 5e-324, ..ARM }.check().unwrap_err().contains("positive definite"));
+        assert!(TwoLinkArm { m1: 1e308, ..ARM }.check().is_err());
+        assert!(TwoLinkArm { m2: 1e200, l1: 1e200, ..ARM }.check().is_err());
     }
 }

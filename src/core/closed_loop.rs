@@ -1,5 +1,5 @@
-//! The paper's digital control loop on the core alone (EQUATIONS.md, "How the paper's numbers
-//! are computed"): at each sample t_k read q(t_k), compute u_k, hold it over [t_k, t_k+1),
+//! The paper's digital control loop on the core alone (docs/equations.md, "How Table 2 is
+//! computed"): at each sample t_k read q(t_k), compute u_k, hold it over [t_k, t_k+1),
 //! advance the observer by one forward-Euler step and the plant accurately.
 
 use super::control::{Controller, LowPass};

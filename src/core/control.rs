@@ -9,6 +9,7 @@
 use super::arm2::TwoLinkArm;
 use super::eso::{EsoGains, EsoState};
 use super::manipulator::{Manipulator, Vector};
+use super::num::Num;
 use super::sensor::clip;
 use super::trajectory::Reference;
 
@@ -27,10 +28,18 @@ pub struct TrackingGains {
 }
 
 impl TrackingGains {
+    /// kp and kv as given: non-negative and finite.
+    pub fn new(kp: f64, kv: f64) -> Result<TrackingGains, String> {
+        if !(kp >= 0.0 && kp.is_finite() && kv >= 0.0 && kv.is_finite()) {
+            return Err(format!("kp = {} and kv = {} must be non-negative and finite", Num(kp), Num(kv)));
+        }
+        Ok(TrackingGains { kp, kv })
+    }
+
     /// kp = ω², kv = 2ω: a critically damped double pole at −ω.
     pub fn bandwidth(omega: f64) -> Result<TrackingGains, String> {
-        if !(omega > 0.0 && omega.is_finite()) {
-            return Err(format!("omega_c = {omega} must be positive"));
+        if !(omega > 0.0 && omega.is_finite() && (omega * omega).is_finite()) {
+            return Err(format!("omega_c = {} must be positive, with omega_c^2 a finite number", Num(omega)));
         }
         Ok(TrackingGains { kp: omega * omega, kv: 2.0 * omega })
     }

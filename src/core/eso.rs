@@ -6,7 +6,8 @@
 //!   ζ̂̇  = a3 y
 
 use super::manipulator::{Manipulator, Vector};
-use nalgebra::{Cholesky, Const, Matrix3};
+use super::num::{Num, Nums};
+use nalgebra::{Cholesky, Const};
 
 /// a1 = γ1/ε, a2 = γ2/ε², a3 = γ3/ε³.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -17,40 +18,87 @@ pub struct EsoGains {
 }
 
 impl EsoGains {
-    /// The paper's parameterisation; checks that s³ + γ1 s² + γ2 s + γ3 is Hurwitz and 0 < ε < 1.
+    /// The paper's parameterisation; checks that s³ + γ1 s² + γ2 s + γ3 is Hurwitz, 0 < ε < 1,
+    /// and that the gains are finite numbers.
     pub fn from_gammas(gamma: [f64; 3], epsilon: f64) -> Result<EsoGains, String> {
         let [g1, g2, g3] = gamma;
         if !(epsilon > 0.0 && epsilon < 1.0) {
-            return Err(format!("epsilon = {epsilon} must lie in (0, 1)"));
+            return Err(format!("epsilon = {} must lie in (0, 1)", Num(epsilon)));
         }
-        // Routh–Hurwitz for a monic cubic.
-        if !(g1 > 0.0 && g3 > 0.0 && g1 * g2 > g3) {
+        // Routh–Hurwitz for a monic cubic; an overflowing γ1γ2 does exceed a finite γ3.
+        if !(g1 > 0.0 && g3 > 0.0 && g1.is_finite() && g2.is_finite() && g3.is_finite() && g1 * g2 > g3) {
             return Err(format!(
-                "s^3 + {g1} s^2 + {g2} s + {g3} is not Hurwitz: the observer would diverge \
-                 (need gamma1 > 0, gamma3 > 0 and gamma1*gamma2 > gamma3)"
+                "s^3 + {} s^2 + {} s + {} is not Hurwitz: the observer would diverge \
+                 (need gamma1 > 0, gamma3 > 0 and gamma1*gamma2 > gamma3)",
+                Num(g1), Num(g2), Num(g3)
             ));
         }
-        Ok(EsoGains { a1: g1 / epsilon, a2: g2 / (epsilon * epsilon), a3: g3 / (epsilon * epsilon * epsilon) })
+        EsoGains { a1: g1 / epsilon, a2: g2 / (epsilon * epsilon), a3: g3 / (epsilon * epsilon * epsilon) }.finite(&format!(
+            "with gamma = ({}, {}, {}) and epsilon = {}",
+            Num(g1), Num(g2), Num(g3), Num(epsilon)
+        ))
     }
 
     /// The bandwidth parameterisation: a1 = 3ω, a2 = 3ω², a3 = ω³, all poles at −ω.
     pub fn bandwidth(omega: f64) -> Result<EsoGains, String> {
         if !(omega > 0.0 && omega.is_finite()) {
-            return Err(format!("omega_o = {omega} must be positive"));
+            return Err(format!("omega_o = {} must be positive and finite", Num(omega)));
         }
-        Ok(EsoGains { a1: 3.0 * omega, a2: 3.0 * omega * omega, a3: omega * omega * omega })
+        EsoGains { a1: 3.0 * omega, a2: 3.0 * omega * omega, a3: omega * omega * omega }.finite(&format!("with omega_o = {}", Num(omega)))
+    }
+
+    /// These gains, if every one is a positive finite number.
+    fn finite(self, from: &str) -> Result<EsoGains, String> {
+        let gains = [self.a1, self.a2, self.a3];
+        if gains.iter().all(|a| a.is_finite() && *a > 0.0) {
+            return Ok(self);
+        }
+        Err(format!("the observer gains a1, a2, a3 = {} {from} are not positive finite numbers", Nums(&gains)))
     }
 
     /// The largest step h for which one forward-Euler step of the observer's linear error
     /// dynamics is stable: |1 + h λ| < 1 for every root λ of s³ + a1 s² + a2 s + a3, i.e.
-    /// h < −2 Re λ / |λ|².
+    /// h < −2 Re λ / |λ|². In closed form on the scaled cubic, so that it takes the same few
+    /// operations for any positive finite gains (no eigenvalue iteration on user input).
     pub fn euler_step_limit(&self) -> f64 {
-        let companion = Matrix3::new(-self.a1, 1.0, 0.0, -self.a2, 0.0, 1.0, -self.a3, 0.0, 0.0);
-        companion
-            .complex_eigenvalues()
-            .iter()
-            .map(|l| if l.re < 0.0 { -2.0 * l.re / l.norm_sqr() } else { 0.0 })
-            .fold(f64::INFINITY, f64::min)
+        // s = σ x with σ the coefficients' scale: x³ + c1 x² + c2 x + c3 has |c_i| ≤ 1 and all
+        // its roots in |x| ≤ 2, where one real root is found without overflow.
+        let sigma = self.a1.max(self.a2.sqrt()).max(self.a3.cbrt());
+        let (c1, c2, c3) = (self.a1 / sigma, self.a2 / sigma / sigma, self.a3 / sigma / sigma / sigma);
+        let p = |x: f64| ((x + c1) * x + c2) * x + c3;
+        // Positive coefficients: p(−2) < 0 < p(0), so a real root lies in (−2, 0). Bisection to
+        // the last bit takes at most ~1100 halvings; in practice about 60.
+        let (mut lo, mut hi) = (-2.0f64, 0.0f64);
+        for _ in 0..1100 {
+            let mid = 0.5 * (lo + hi);
+            if mid <= lo || mid >= hi {
+                break;
+            }
+            if p(mid) < 0.0 {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        // The other two roots, of s² + B s + C = (s³ + a1 s² + a2 s + a3) / (s − r), from
+        // Vieta's relations in whichever form does not cancel (the roots may span many decades).
+        let r = 0.5 * (lo + hi) * sigma;
+        let c = -self.a3 / r;
+        let b = if r.abs() <= 0.5 * self.a1 { self.a1 + r } else { (c - self.a2) / r };
+        let bound = |root: f64| if root < 0.0 { -2.0 / root } else { 0.0 };
+        let tau = b.abs().max(c.abs().sqrt());
+        let (bs, cs) = (b / tau, c / tau / tau);
+        let discriminant = bs * bs - 4.0 * cs;
+        let pair = if discriminant < 0.0 {
+            // Complex pair −B/2 ± i√(4C − B²)/2: −2 Re λ/|λ|² = B/C.
+            if b > 0.0 && c > 0.0 { b / c } else { 0.0 }
+        } else {
+            // The root of larger magnitude first, the other from the product C (no cancellation).
+            let big = -0.5 * (bs + bs.signum() * discriminant.sqrt()) * tau;
+            let small = if big != 0.0 { c / big } else { 0.0 };
+            bound(big).min(bound(small))
+        };
+        bound(r).min(pair)
     }
 }
 
@@ -139,6 +187,35 @@ mod tests {
         // The paper's 1 ms step is inside the limit, a 5 ms step is not.
         let limit = g.euler_step_limit();
         assert!(limit > 1e-3 && limit < 5e-3, "limit {limit}");
+    }
+
+    /// The closed form agrees with the eigenvalues of the companion matrix where those converge,
+    /// and returns at once for gains of any finite size.
+    #[test]
+    fn closed_form_euler_limit_matches_the_companion_eigenvalues() {
+        let eigen_limit = |g: &EsoGains| {
+            let companion = nalgebra::Matrix3::new(-g.a1, 1.0, 0.0, -g.a2, 0.0, 1.0, -g.a3, 0.0, 0.0);
+            companion.complex_eigenvalues().iter().map(|l| if l.re < 0.0 { -2.0 * l.re / l.norm_sqr() } else { 0.0 }).fold(f64::INFINITY, f64::min)
+        };
+        let mut checked = 0;
+        for (k, gamma) in [PAPER, [3.0, 3.5, 1.0], [6.0, 11.0, 6.0], [1.0, 2.0, 1.5], [20.0, 5.0, 0.1], [2.0, 100.0, 1.0]].iter().enumerate() {
+            let unit = EsoGains::from_gammas(*gamma, 0.5).unwrap();
+            let (closed, eigen) = (unit.euler_step_limit(), eigen_limit(&unit));
+            assert!((closed - eigen).abs() <= 1e-9 * eigen, "case {k}: {closed:e} vs {eigen:e}");
+            // The roots scale with 1/ε, so the limit scales with ε: exactly, where the
+            // eigenvalue iteration loses digits on the large gains.
+            for epsilon in [0.01, 1e-4, 1e-50] {
+                let limit = EsoGains::from_gammas(*gamma, epsilon).unwrap().euler_step_limit();
+                assert!((limit / epsilon - closed / 0.5).abs() <= 1e-12 * closed / 0.5, "case {k}, eps {epsilon:e}: {limit:e}");
+                checked += 1;
+            }
+        }
+        assert_eq!(checked, 18);
+        // s³ + 1e300 (s² + s + 1): a root near −1e300 and the pair of s² + s + 1, whose limit is 1 s.
+        let wide = EsoGains { a1: 1e300, a2: 1e300, a3: 1e300 };
+        assert!((wide.euler_step_limit() - 2e-300).abs() < 1e-312, "{:e}", wide.euler_step_limit());
+        assert!(EsoGains::from_gammas([8.0, 28.0, 7.0], 1e-103).unwrap_err().contains("not positive finite"));
+        assert!(EsoGains::bandwidth(1e103).unwrap_err().contains("not positive finite"));
     }
 
     #[test]

@@ -59,8 +59,11 @@ impl<const N: usize> PositionSensor<N> {
             reading += noise.standard_normal::<N>().component_mul(&self.noise_std);
         }
         for (x, &r) in reading.iter_mut().zip(self.resolution.iter()) {
-            if r > 0.0 {
-                *x = (*x / r).round() * r;
+            let counts = *x / r;
+            // Beyond 2^52 counts every f64 is already a whole count: rounding would change
+            // nothing but can overflow (a 1e-320 resolution), so the reading stays as it is.
+            if r > 0.0 && counts.abs() < 4_503_599_627_370_496.0 {
+                *x = counts.round() * r;
             }
         }
         reading
@@ -92,6 +95,13 @@ mod tests {
                 assert!(((x / 0.01) - (x / 0.01).round()).abs() < 1e-9);
             }
         }
+    }
+
+    #[test]
+    fn a_resolution_below_the_reading_precision_leaves_the_reading_finite() {
+        let sensor = PositionSensor { noise_std: Vector::<2>::zeros(), resolution: Vector::<2>::new(1e-320, 5e-324) };
+        let q = Vector::<2>::new(0.1, -3.0);
+        assert_eq!(sensor.measure(&q, &mut NoiseSource::new(1)), q);
     }
 
     #[test]

@@ -54,7 +54,8 @@ impl<const N: usize, T: Trajectory<N>> Trajectory<N> for Blend<N, T> {
         let tau = tau.max(0.0);
         let s = tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau));
         let ds = 30.0 * tau * tau * (1.0 - tau) * (1.0 - tau) / self.duration;
-        let dds = 60.0 * tau * (1.0 - tau) * (1.0 - 2.0 * tau) / (self.duration * self.duration);
+        // Divided twice: a tiny duration squared would underflow to 0 and give 0/0 at τ = 0.
+        let dds = 60.0 * tau * (1.0 - tau) * (1.0 - 2.0 * tau) / self.duration / self.duration;
         let gap = target.position - self.from;
         Reference {
             position: self.from + gap * s,

@@ -67,7 +67,7 @@ impl PaperFault {
     }
 }
 
-/// Θ of case 1, with the signs fitted to Table 2 (EQUATIONS.md).
+/// Θ of case 1, with the signs fitted to Table 2 (docs/equations.md).
 fn incipient_theta(q: &Vector<2>, qdot: &Vector<2>, t: f64) -> Vector<2> {
     Vector::<2>::new(
         3.7 * q[0] * q[0] - 2.5 * q[1].sin() - 5.95 * qdot[0].cos() - 4.5 * qdot[1] - 2.15 * (2.0 * t / PI).sin(),

@@ -6,6 +6,7 @@
 
 use super::instance::{Failure, Instance, Outcome, Slave};
 use super::logger::{Category, Logger};
+use super::panics;
 use super::state::{Function, State};
 use crate::models::controller::ArmController;
 use crate::models::pass_through::PassThrough;
@@ -14,7 +15,6 @@ use crate::models::Model;
 use fmi_sys::fmi2::*;
 use std::any::Any;
 use std::ffi::{c_char, CStr};
-use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
 
 /// What an `fmi2Component` points to.
@@ -24,14 +24,6 @@ type Component = Box<dyn Slave>;
 struct SavedState {
     guid: &'static str,
     simulation: Box<dyn Any + Send>,
-}
-
-fn panic_text(payload: &(dyn Any + Send)) -> &str {
-    payload
-        .downcast_ref::<&str>()
-        .copied()
-        .or_else(|| payload.downcast_ref::<String>().map(String::as_str))
-        .unwrap_or("unknown panic")
 }
 
 /// Runs one FMI call on an instance: the single place where the state machine, logging and
@@ -45,7 +37,7 @@ unsafe fn call(c: fmi2Component, function: Function, describe: impl FnOnce() -> 
         return fmi2Status_fmi2Error;
     }
     let component = &mut *(c as *mut Component);
-    let outcome = catch_unwind(AssertUnwindSafe(|| {
+    let outcome = panics::contain(|| {
         let state = component.state();
         if component.logger().enabled(Category::Calls) {
             component.logger().log(fmi2Status_fmi2OK, Category::Calls, &format!("{} {} in state {}", function.name(), describe(), state.name()));
@@ -54,7 +46,7 @@ unsafe fn call(c: fmi2Component, function: Function, describe: impl FnOnce() -> 
             return Err(Failure::error(format!("illegal call in state {}", state.name())));
         }
         body(&mut **component)
-    }));
+    });
     match outcome {
         Ok(Ok(status)) => status,
         Ok(Err(failure)) => {
@@ -70,35 +62,43 @@ unsafe fn call(c: fmi2Component, function: Function, describe: impl FnOnce() -> 
             }
             failure.status
         }
-        Err(payload) => {
+        Err(panic) => {
             component.set_state(State::Fatal);
-            let text = format!("{}: internal error, the instance is unusable: {}", function.name(), panic_text(&*payload));
+            let text = format!("{}: internal error, the instance is unusable: {panic}", function.name());
             // The logger is the host's code; if it panics too, only the status is left.
-            let _ = catch_unwind(AssertUnwindSafe(|| component.logger().log(fmi2Status_fmi2Fatal, Category::StatusFatal, &text)));
+            let _ = panics::contain(|| component.logger().log(fmi2Status_fmi2Fatal, Category::StatusFatal, &text));
             fmi2Status_fmi2Fatal
         }
     }
 }
 
+/// Why a C array of n elements at p cannot be a slice: NULL while holding elements, or a
+/// count no array in memory can have.
+fn refuse_array<T>(p: *const T, n: usize, what: &str) -> Result<(), Failure> {
+    if p.is_null() {
+        return Err(Failure::error(format!("{what} is NULL but {n} elements were announced")));
+    }
+    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
+        return Err(Failure::error(format!("{what}: {n} elements cannot be an array in memory")));
+    }
+    Ok(())
+}
+
 /// A slice from a C array, refusing NULL when it must hold elements.
 unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Failure> {
     if n == 0 {
-        Ok(&[])
-    } else if p.is_null() {
-        Err(Failure::error(format!("{what} is NULL but {n} elements were announced")))
-    } else {
-        Ok(std::slice::from_raw_parts(p, n))
+        return Ok(&[]);
     }
+    refuse_array(p, n, what)?;
+    Ok(std::slice::from_raw_parts(p, n))
 }
 
 unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Failure> {
     if n == 0 {
-        Ok(&mut [])
-    } else if p.is_null() {
-        Err(Failure::error(format!("{what} is NULL but {n} elements were announced")))
-    } else {
-        Ok(std::slice::from_raw_parts_mut(p, n))
+        return Ok(&mut []);
     }
+    refuse_array(p, n, what)?;
+    Ok(std::slice::from_raw_parts_mut(p, n))
 }
 
 fn not_supported(what: &str) -> Outcome {
@@ -138,7 +138,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
-    let created = catch_unwind(AssertUnwindSafe(|| {
+    panics::install_hook();
+    let created = panics::contain(|| {
         // Without callbacks or a logger there is nobody to tell why.
         let functions = functions.as_ref()?;
         functions.logger?;
@@ -166,7 +167,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 ArmPlant::DESCRIPTION.guid
             )),
         }
-    }));
+    });
     created.ok().flatten().unwrap_or(ptr::null_mut())
 }
 
@@ -178,7 +179,7 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     let status = call(c, Function::FreeInstance, String::new, |_| Ok(fmi2Status_fmi2OK));
     if status == fmi2Status_fmi2OK {
         // The host's logger and environment may be gone now: dropping logs nothing.
-        let _ = catch_unwind(|| drop(Box::from_raw(c as *mut Component)));
+        let _ = panics::contain(|| drop(Box::from_raw(c as *mut Component)));
     }
 }
 
@@ -186,7 +187,8 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
 pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, logging_on: fmi2Boolean, n: usize, categories: *const fmi2String) -> fmi2Status {
     call(c, Function::SetDebugLogging, || format!("(loggingOn={logging_on}, nCategories={n})"), |s| {
         let names = slice(categories, n, "categories[]")?;
-        let mut texts = Vec::with_capacity(n);
+        // Not reserved from n: a host's absurd count must not become an allocation.
+        let mut texts = Vec::new();
         for &p in names {
             if p.is_null() {
                 return Err(Failure::error("a category name is NULL"));

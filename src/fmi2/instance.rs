@@ -5,6 +5,7 @@ use super::logger::Logger;
 use super::state::State;
 use crate::models::description::{Causality, Kind, ValueStore, Variability, Variable};
 use crate::models::{Model, StepRefusal};
+use crate::core::num::Num;
 use fmi_sys::fmi2::{fmi2Status, fmi2Status_fmi2Discard, fmi2Status_fmi2Error, fmi2Status_fmi2OK};
 use std::any::Any;
 
@@ -27,14 +28,37 @@ impl Failure {
 pub type Outcome = Result<fmi2Status, Failure>;
 const OK: Outcome = Ok(fmi2Status_fmi2OK);
 
-/// Relative tolerance for comparing communication points, for the rounding of t + h.
+/// Relative tolerance for comparing communication points, for the rounding of t + h; never
+/// more than `STEP_FRACTION` of the step, so that it cannot swallow whole samples at large t.
 const TIME_TOLERANCE: f64 = 1e-9;
+const STEP_FRACTION: f64 = 1e-3;
 
 /// Sets of at most this many inputs between steps are written in place (see `set_inputs_in_place`).
 const IN_PLACE: usize = 8;
 
-fn same_time(a: f64, b: f64) -> bool {
-    (a - b).abs() <= TIME_TOLERANCE * a.abs().max(b.abs()).max(1.0)
+/// Whether a and b are the same communication point of a master stepping by h: equal up to the
+/// rounding of a sum of steps (a few ulps of t), and never more apart than a fraction of h.
+fn same_time(a: f64, b: f64, h: f64) -> bool {
+    let scale = a.abs().max(b.abs()).max(1.0);
+    let rounding = 4.0 * f64::EPSILON * scale;
+    (a - b).abs() <= (TIME_TOLERANCE * scale).min(STEP_FRACTION * h).max(rounding)
+}
+
+/// Why `value` is not a value `v` can hold (finite, inside its declared range, one of its
+/// enumeration items); the same for a set and for a deserialized state. Messages are built only
+/// on refusal: an accepted value allocates nothing.
+pub fn check_value(v: &Variable, value: f64) -> Result<(), String> {
+    let refuse = |why: String| Err(format!("{} (value reference {}){why}", v.name, v.value_reference));
+    if !value.is_finite() {
+        return refuse(format!(" = {} is not a finite number", Num(value)));
+    }
+    if value < v.min || value > v.max {
+        return refuse(format!(" = {} lies outside its declared range [{}, {}]", Num(value), Num(v.min), Num(v.max)));
+    }
+    if !v.items.is_empty() && !v.items.contains(&(value as i32)) {
+        return refuse(format!(" = {} is not one of its enumeration values {:?}", Num(value), v.items));
+    }
+    Ok(())
 }
 
 /// Everything an FMU state snapshot holds: all but the logger.
@@ -52,7 +76,9 @@ pub struct Simulation<M: Model> {
 impl<M: Model> Simulation<M> {
     fn instantiated() -> Self {
         let store = M::Store::default();
-        Simulation { state: State::Instantiated, model: M::initial(&store, 0.0), store, time: 0.0, stop_time: None, outputs_stale: true }
+        // The XML's start values are a valid model: tests/fmi_conformance.rs instantiates each.
+        let model = M::initial(&store, 0.0).expect("the start values of the model description are valid");
+        Simulation { state: State::Instantiated, model, store, time: 0.0, stop_time: None, outputs_stale: true }
     }
 }
 
@@ -118,16 +144,19 @@ impl<M: Model> Instance<M> {
         Ok(v)
     }
 
-    fn refresh_outputs(&mut self) {
+    /// Brings the outputs up to date; refuses to hand out outputs that are not finite (a state
+    /// or a parameter set whose outputs overflow), so that an OK never delivers NaN or inf.
+    fn refresh_outputs(&mut self) -> Result<(), Failure> {
         let sim = &mut self.sim;
         if sim.outputs_stale {
             sim.model.update_outputs(&mut sim.store, sim.time);
             sim.outputs_stale = false;
         }
+        Self::outputs_finite(&sim.store).inspect_err(|_| sim.outputs_stale = true)
     }
 
     fn get<T: Copy>(&mut self, vr: &[u32], out: &mut [T], access: Kind, read: impl Fn(&M::Store, usize) -> T) -> Outcome {
-        self.refresh_outputs();
+        self.refresh_outputs()?;
         // On a refused reference the values already written are undefined, as the standard allows.
         for (o, &r) in out.iter_mut().zip(vr) {
             *o = read(&self.sim.store, Self::lookup_kind(r, access)?.slot);
@@ -135,10 +164,23 @@ impl<M: Model> Instance<M> {
         OK
     }
 
+    /// The model in its initial state for the values set so far, with finite outputs; values
+    /// set while Instantiated are checked here as a whole once more.
+    fn start_model(&mut self) -> Result<(), Failure> {
+        let sim = &mut self.sim;
+        let model = M::initial(&sim.store, sim.time).map_err(|why| Failure::error(format!("rejected: {why}")))?;
+        let mut store = sim.store.clone();
+        model.update_outputs(&mut store, sim.time);
+        Self::outputs_finite(&store)?;
+        sim.model = model;
+        sim.store = store;
+        sim.outputs_stale = false;
+        Ok(())
+    }
+
     /// Checks that `v` may be set now to `value` (given as f64 for the range check). Messages are
     /// built only on refusal: an accepted set allocates nothing.
     fn check_settable(&self, v: &Variable, value: f64) -> Result<(), Failure> {
-        let refuse = |why: String| Err(Failure::error(format!("{} (value reference {}){why}", v.name, v.value_reference)));
         match v.causality {
             Causality::Output | Causality::CalculatedParameter => {
                 return Err(Failure::error(format!(
@@ -157,16 +199,7 @@ impl<M: Model> Instance<M> {
             }
             _ => {}
         }
-        if !value.is_finite() {
-            return refuse(format!(" = {value} is not a finite number"));
-        }
-        if value < v.min || value > v.max {
-            return refuse(format!(" = {value} lies outside its declared range [{}, {}]", v.min, v.max));
-        }
-        if !v.items.is_empty() && !v.items.contains(&(value as i32)) {
-            return refuse(format!(" = {value} is not one of its enumeration values {:?}", v.items));
-        }
-        Ok(())
+        check_value(v, value).map_err(Failure::error)
     }
 
     /// Refuses a store whose computed Reals (outputs, calculated parameters) overflowed; inputs
@@ -177,7 +210,7 @@ impl<M: Model> Instance<M> {
             return Ok(());
         }
         let v = M::DESCRIPTION.variables.iter().find(|v| v.kind == Kind::Real && !reals[v.slot].is_finite()).expect("a non-finite Real");
-        Err(Failure::error(format!("rejected: with these values the output {} would be {}", v.name, reals[v.slot])))
+        Err(Failure::error(format!("rejected: with these values the output {} would be {}", v.name, Num(reals[v.slot]))))
     }
 
     /// The hot path of a master loop, a few inputs set between steps: written in place, with
@@ -256,16 +289,17 @@ impl<M: Model> Instance<M> {
             feeds_through |= v.feeds_through;
         }
         // Inputs cannot make a parameter set invalid; only parameter changes need the model's check.
-        if retune {
+        if retune && self.sim.state == State::Instantiated {
             M::check(&tentative).map_err(|why| Failure::error(format!("rejected: {why}")))?;
         }
         let sim = &mut self.sim;
+        let rejected = |why: String| Failure::error(format!("rejected: {why}"));
         let model = match sim.state {
             // Until initialisation ends, the initial state follows the values as they are set.
-            State::InitializationMode => Some(M::initial(&tentative, sim.time)),
+            State::InitializationMode => Some(M::initial(&tentative, sim.time).map_err(rejected)?),
             State::StepComplete if retune => {
                 let mut model = sim.model.clone();
-                model.retune(&tentative);
+                model.retune(&tentative).map_err(rejected)?;
                 Some(model)
             }
             _ => None,
@@ -309,11 +343,11 @@ impl<M: Model> Slave for Instance<M> {
 
     fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Outcome {
         if !start_time.is_finite() {
-            return Err(Failure::error(format!("startTime = {start_time} is not finite")));
+            return Err(Failure::error(format!("startTime = {} is not finite", Num(start_time))));
         }
         if let Some(stop) = stop_time {
             if !(stop.is_finite() && stop >= start_time) {
-                return Err(Failure::error(format!("stopTime = {stop} must be finite and not before startTime = {start_time}")));
+                return Err(Failure::error(format!("stopTime = {} must be finite and not before startTime = {}", Num(stop), Num(start_time))));
             }
         }
         self.sim.time = start_time;
@@ -322,18 +356,14 @@ impl<M: Model> Slave for Instance<M> {
     }
 
     fn enter_initialization_mode(&mut self) -> Outcome {
-        let sim = &mut self.sim;
-        sim.model = M::initial(&sim.store, sim.time);
-        sim.outputs_stale = true;
-        sim.state = State::InitializationMode;
+        self.start_model()?;
+        self.sim.state = State::InitializationMode;
         OK
     }
 
     fn exit_initialization_mode(&mut self) -> Outcome {
-        let sim = &mut self.sim;
-        sim.model = M::initial(&sim.store, sim.time);
-        sim.outputs_stale = true;
-        sim.state = State::StepComplete;
+        self.start_model()?;
+        self.sim.state = State::StepComplete;
         OK
     }
 
@@ -370,17 +400,29 @@ impl<M: Model> Slave for Instance<M> {
     fn do_step(&mut self, t: f64, h: f64) -> Outcome {
         let sim = &mut self.sim;
         if !(h > 0.0 && h.is_finite()) {
-            return Err(Failure::error(format!("communicationStepSize = {h} must be positive and finite")));
+            return Err(Failure::error(format!("communicationStepSize = {} must be positive and finite", Num(h))));
         }
-        if !t.is_finite() || !same_time(t, sim.time) {
+        if !t.is_finite() || !same_time(t, sim.time, h) {
             return Err(Failure::error(format!(
-                "currentCommunicationPoint = {t} differs from the FMU's time {}: steps must follow each other",
-                sim.time
+                "currentCommunicationPoint = {} differs from the FMU's time {}: steps must follow each other",
+                Num(t),
+                Num(sim.time)
+            )));
+        }
+        if t + h == t {
+            return Err(Failure::error(format!(
+                "a step of {} s from t = {} does not advance the time in double precision: the step is below the time resolution there",
+                Num(h),
+                Num(t)
             )));
         }
         if let Some(stop) = sim.stop_time {
-            if t + h > stop && !same_time(t + h, stop) {
-                return Err(Failure::error(format!("a step to t = {} passes the stop time {stop} set by fmi2SetupExperiment", t + h)));
+            if t + h > stop && !same_time(t + h, stop, h) {
+                return Err(Failure::error(format!(
+                    "a step to t = {} passes the stop time {} set by fmi2SetupExperiment",
+                    Num(t + h),
+                    Num(stop)
+                )));
             }
         }
         // The model steps with its outputs at t current: the controller holds the very torque

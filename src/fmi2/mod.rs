@@ -3,6 +3,7 @@
 mod exports;
 pub mod instance;
 pub mod logger;
+mod panics;
 mod serialize;
 pub mod state;
 

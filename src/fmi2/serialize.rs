@@ -11,8 +11,10 @@
 //! checksum   u32       CRC-32 of every byte before it
 //! ```
 
-use super::instance::Simulation;
-use super::state::State;
+use super::instance::{check_value, Simulation};
+use super::state::{Function, State};
+use crate::core::num::Num;
+use crate::models::description::{Causality, Kind};
 use crate::models::codec::{StateReader as Reader, StateWriter};
 use crate::models::description::ValueStore;
 use crate::models::Model;
@@ -115,14 +117,44 @@ pub fn decode<M: Model>(bytes: &[u8]) -> Result<Simulation<M>, String> {
     if !r.bytes.is_empty() {
         return Err(format!("the serialized FMU state has {} unexpected trailing bytes", r.bytes.len()));
     }
-    if !time.is_finite() || store.real().iter().any(|x| !x.is_finite()) {
-        return Err("the serialized FMU state holds non-finite values".into());
+    // A saved instance never stands past its stop time (steps beyond it are refused).
+    if !time.is_finite() || (has_stop && !(stop.is_finite() && time - stop <= 1e-9 * stop.abs().max(1.0))) {
+        return Err(format!("the serialized FMU state holds an invalid time {} or stop time {}", Num(time), Num(stop)));
+    }
+    // Only the states in which fmi2GetFMUstate may be called can have been saved; any other
+    // (StartAndEnd, StepInProgress, Fatal) would leave the instance unfreeable or stuck.
+    if !Function::GetFMUstate.allowed_in(state) {
+        return Err(format!("the serialized FMU state claims the instance state {}, in which no state can be saved", state.name()));
+    }
+    // Every value as strictly as a set of it: finite, in its declared range, a valid selector.
+    for v in M::DESCRIPTION.variables {
+        let value = match v.kind {
+            Kind::Real => store.real()[v.slot],
+            Kind::Integer | Kind::Enumeration => store.integer()[v.slot] as f64,
+            Kind::Boolean => continue,
+        };
+        let computed = matches!(v.causality, Causality::Output | Causality::CalculatedParameter);
+        if computed && !value.is_finite() {
+            return Err(format!("the serialized FMU state holds a non-finite output {} = {}", v.name, Num(value)));
+        }
+        if !computed {
+            check_value(v, value).map_err(|why| format!("the serialized FMU state holds a value this model rejects: {why}"))?;
+        }
     }
     M::check(&store).map_err(|why| format!("the serialized FMU state holds values this model rejects: {why}"))?;
     let mut dynamic = Reader { bytes: dynamic };
     let model = M::restore_state(&store, &mut dynamic).map_err(|why| format!("the serialized FMU state is invalid: {why}"))?;
     if !dynamic.bytes.is_empty() {
         return Err("the serialized FMU state has unexpected bytes in its dynamic state".into());
+    }
+    // The outputs these values lead to must be finite, as for a set of them.
+    let mut outputs = store.clone();
+    model.update_outputs(&mut outputs, time);
+    if let Some(v) = M::DESCRIPTION.computed_reals.iter().find_map(|&slot| {
+        let x = outputs.real()[slot];
+        (!x.is_finite()).then(|| M::DESCRIPTION.variables.iter().find(|v| v.kind == Kind::Real && v.slot == slot))
+    }).flatten() {
+        return Err(format!("the serialized FMU state is rejected: with its values the output {} would be {}", v.name, Num(outputs.real()[v.slot])));
     }
     Ok(Simulation { state, store, model, time, stop_time: has_stop.then_some(stop), outputs_stale })
 }

@@ -9,6 +9,7 @@ use crate::core::arm2::TwoLinkArm;
 use crate::core::control::{Command, ControlLaw, Controller, LowPass, TrackingGains};
 use crate::core::eso::{EsoGains, EsoState};
 use crate::core::trajectory::{Blend, PaperTrajectory, Reference, Trajectory};
+use crate::core::num::Num;
 use crate::core::Vector;
 use crate::models::description::*;
 use std::cell::Cell;
@@ -21,6 +22,7 @@ use variables::{boolean, integer, real, Store};
 
 const PAPER: i32 = 1;
 const BANDWIDTH: i32 = 2;
+const EXTERNAL: i32 = 2;
 
 /// Where the tracked reference comes from.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -45,19 +47,24 @@ pub struct ArmController {
 fn configure(store: &Store) -> Result<(Controller<2, TwoLinkArm>, f64), String> {
     let r = &store.real;
     let arm = two_link_arm(r, [real::M1, real::M2, real::L1, real::L2, real::R1, real::R2, real::I1, real::I2, real::G])?;
-    // The step limit of a triple pole at −ω is exactly 2/ω; computing it from the (defective)
-    // companion matrix's eigenvalues would be off by ~0.1 %.
+    // The step limit of a triple pole at −ω is exactly 2/ω; the closed form for the cubic's
+    // roots would be off by ~0.1 % at this defective root.
     let (observer, step_limit) = match store.integer[integer::OBSERVER_FORM] {
-        BANDWIDTH => (EsoGains::bandwidth(r[real::OMEGA_O])?, 2.0 / r[real::OMEGA_O]),
-        _ => {
+        PAPER => {
             let gains = EsoGains::from_gammas([r[real::GAMMA1], r[real::GAMMA2], r[real::GAMMA3]], r[real::EPSILON])?;
             (gains, gains.euler_step_limit())
         }
+        BANDWIDTH => (EsoGains::bandwidth(r[real::OMEGA_O])?, 2.0 / r[real::OMEGA_O]),
+        other => return Err(format!("observer_form = {other} is not paper (1) or bandwidth (2)")),
     };
     let tracking = match store.integer[integer::GAIN_FORM] {
+        PAPER => TrackingGains::new(r[real::KP], r[real::KV])?,
         BANDWIDTH => TrackingGains::bandwidth(r[real::OMEGA_C])?,
-        _ => TrackingGains { kp: r[real::KP], kv: r[real::KV] },
+        other => return Err(format!("gain_form = {other} is not paper (1) or bandwidth (2)")),
     };
+    if !matches!(store.integer[integer::REFERENCE], PAPER | EXTERNAL) {
+        return Err(format!("reference = {} is not paper (1) or external (2)", store.integer[integer::REFERENCE]));
+    }
     let law = match store.integer[integer::LAW] {
         1 => ControlLaw::Ctc,
         2 => ControlLaw::CtcEso,
@@ -119,14 +126,15 @@ impl Model for ArmController {
         configure(store).map(|_| ())
     }
 
-    fn initial(store: &Store, time: f64) -> Self {
+    fn initial(store: &Store, time: f64) -> Result<Self, String> {
         // x̂1(0) = q(0), x̂2(0) = 0, ζ̂(0) = 0, with q(0) the measurement when initialisation ends.
         let q = pair(&store.real, real::Q);
-        Self::from_parts(store, EsoState::start(&q), LowPass::start(), (q, time)).expect("the FMI layer only passes checked values")
+        Self::from_parts(store, EsoState::start(&q), LowPass::start(), (q, time))
     }
 
-    fn retune(&mut self, store: &Store) {
-        *self = Self::from_parts(store, self.eso, self.low_pass, self.origin()).expect("the FMI layer only passes checked values");
+    fn retune(&mut self, store: &Store) -> Result<(), String> {
+        *self = Self::from_parts(store, self.eso, self.low_pass, self.origin())?;
+        Ok(())
     }
 
     fn update_outputs(&self, store: &mut Store, time: f64) {
@@ -160,10 +168,10 @@ impl Model for ArmController {
         if h > self.step_limit {
             let o = &self.core.observer;
             return Err(StepRefusal::Discard(format!(
-                "step size {h} s exceeds the forward-Euler stability limit {:.6e} s of the observer \
+                "step size {} s exceeds the forward-Euler stability limit {} s of the observer \
                  (a1 = {}, a2 = {}, a3 = {}); take smaller steps, or lower the observer's bandwidth \
                  (with observer_form = bandwidth, omega_o must stay below 2/h = {} rad/s)",
-                self.step_limit, o.a1, o.a2, o.a3, 2.0 / h
+                Num(h), Num(self.step_limit), Num(o.a1), Num(o.a2), Num(o.a3), Num(2.0 / h)
             )));
         }
         let q = pair(&store.real, real::Q);
@@ -177,8 +185,8 @@ impl Model for ArmController {
                 Ok(())
             }
             _ => Err(StepRefusal::Error(format!(
-                "the observer state would become non-finite at t = {}; it stays at t = {time}",
-                time + h
+                "the observer state would become non-finite at t = {}; it stays at t = {}",
+                Num(time + h), Num(time)
             ))),
         }
     }
@@ -200,6 +208,9 @@ impl Model for ArmController {
             velocity: Vector::<2>::new(v[2], v[3]),
             unknown_input: Vector::<2>::new(v[4], v[5]),
         };
+        if !(0.0..=1.0).contains(&v[8]) {
+            return Err(format!("the low-pass factor {} lies outside [0, 1]", Num(v[8])));
+        }
         let low_pass = LowPass { previous: Vector::<2>::new(v[6], v[7]), alpha: v[8] };
         Self::from_parts(store, eso, low_pass, (Vector::<2>::new(v[9], v[10]), v[11]))
     }

@@ -8,6 +8,7 @@ pub mod pass_through;
 pub mod plant;
 
 use crate::core::arm2::TwoLinkArm;
+use crate::core::num::Nums;
 use crate::core::Vector;
 use codec::{StateReader, StateWriter};
 use description::{ModelDescription, ValueStore};
@@ -32,8 +33,8 @@ pub(crate) fn torque_limit(enabled: bool, limit: Vector<2>, name: &str) -> Resul
     if !enabled {
         return Ok(None);
     }
-    if limit.iter().any(|&l| l <= 0.0) {
-        return Err(format!("{name} = [{}, {}] must be positive to saturate", limit[0], limit[1]));
+    if limit.iter().any(|&l| !(l > 0.0)) {
+        return Err(format!("{name} = {} must be positive to saturate", Nums(limit.as_slice())));
     }
     Ok(Some(limit))
 }
@@ -56,10 +57,11 @@ pub trait Model: Clone + Send + 'static {
     /// Why these values cannot be simulated, if they cannot. Called on a tentative copy of the
     /// store before a set is committed, so that a rejected call stores nothing.
     fn check(store: &Self::Store) -> Result<(), String>;
-    /// The model in its initial state for these values (which `check` accepted) at `time`.
-    fn initial(store: &Self::Store, time: f64) -> Self;
-    /// Tunable parameters changed between steps: take them, keep the dynamic state.
-    fn retune(&mut self, store: &Self::Store);
+    /// The model in its initial state for these values at `time`, or why there is none.
+    fn initial(store: &Self::Store, time: f64) -> Result<Self, String>;
+    /// Tunable parameters changed between steps: take them, keep the dynamic state; or say why
+    /// they cannot be taken (and change nothing).
+    fn retune(&mut self, store: &Self::Store) -> Result<(), String>;
     /// Writes the outputs at `time` from the dynamic state and the current inputs.
     fn update_outputs(&self, store: &mut Self::Store, time: f64);
     /// Advances the dynamic state from `time` to `time + h`, inputs held; the store's outputs

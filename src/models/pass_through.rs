@@ -21,10 +21,12 @@ impl Model for PassThrough {
     fn check(_: &Store) -> Result<(), String> {
         Ok(())
     }
-    fn initial(_: &Store, _: f64) -> Self {
-        PassThrough
+    fn initial(_: &Store, _: f64) -> Result<Self, String> {
+        Ok(PassThrough)
     }
-    fn retune(&mut self, _: &Store) {}
+    fn retune(&mut self, _: &Store) -> Result<(), String> {
+        Ok(())
+    }
     fn update_outputs(&self, store: &mut Store, _: f64) {
         for (k, &slot) in real::Y.iter().enumerate() {
             store.real[slot] = store.real[real::U[k % 2]];

@@ -7,6 +7,7 @@ use crate::core::arm2::TwoLinkArm;
 use crate::core::plant::{ArmState, Plant, PlantError};
 use crate::core::sensor::{clip, NoiseSource, PositionSensor};
 use crate::core::uncertainty::{FaultTiming, PaperFault, PaperUncertainty, Uncertainty};
+use crate::core::num::{Num, Nums};
 use crate::core::Vector;
 use crate::models::description::*;
 
@@ -21,6 +22,11 @@ use variables::{boolean, integer, real, Store};
 /// reference, far below the 1e-9 rad target, at a tenth of the cost of ten substeps; longer
 /// communication steps are split into 1 ms substeps.
 pub const MAX_SUBSTEP: f64 = 1e-3;
+
+/// The work one fmi2DoStep may do: a longer step is discarded (fmi2Discard names the limit)
+/// rather than keeping the host waiting for minutes.
+pub const MAX_SUBSTEPS_PER_CALL: u32 = 1_000_000;
+pub const MAX_STEP: f64 = MAX_SUBSTEPS_PER_CALL as f64 * MAX_SUBSTEP;
 
 type PaperPlant = Plant<2, TwoLinkArm, PaperUncertainty>;
 
@@ -85,17 +91,18 @@ impl Model for ArmPlant {
         configure(store).map(|_| ())
     }
 
-    fn initial(store: &Store, _time: f64) -> Self {
-        let (plant, instruments) = configure(store).expect("the FMI layer only passes checked values");
+    fn initial(store: &Store, _time: f64) -> Result<Self, String> {
+        let (plant, instruments) = configure(store)?;
         let state = ArmState { q: pair(&store.real, real::Q0), qdot: pair(&store.real, real::QDOT0) };
         let mut model = ArmPlant { plant, instruments, state, noise: NoiseSource::new(seed(store)), measured: state.q };
         // The first draw belongs to t = start.
         model.read_sensor();
-        model
+        Ok(model)
     }
 
-    fn retune(&mut self, store: &Store) {
-        (self.plant, self.instruments) = configure(store).expect("the FMI layer only passes checked values");
+    fn retune(&mut self, store: &Store) -> Result<(), String> {
+        (self.plant, self.instruments) = configure(store)?;
+        Ok(())
     }
 
     fn update_outputs(&self, store: &mut Store, time: f64) {
@@ -111,6 +118,13 @@ impl Model for ArmPlant {
     }
 
     fn do_step(&mut self, store: &Store, time: f64, h: f64) -> Result<(), StepRefusal> {
+        if h > MAX_STEP {
+            return Err(StepRefusal::Discard(format!(
+                "step size {} s is longer than the {} s this FMU integrates in one call ({} RK4 substeps of at most {} s); \
+                 take steps of at most {} s",
+                Num(h), Num(MAX_STEP), MAX_SUBSTEPS_PER_CALL, Num(MAX_SUBSTEP), Num(MAX_STEP)
+            )));
+        }
         let command = pair(&store.real, real::TAU);
         let tau = self.instruments.torque_limit.as_ref().map_or(command, |limit| clip(&command, limit));
         match self.plant.advance(time, h, &self.state, &tau) {
@@ -120,8 +134,8 @@ impl Model for ArmPlant {
                 Ok(())
             }
             Err(PlantError::NonFinite { t }) | Err(PlantError::SingularInertia { t }) => Err(StepRefusal::Error(format!(
-                "the arm's state would become non-finite at t = {t} under tau = [{}, {}]; it stays at t = {time}",
-                tau[0], tau[1]
+                "the arm's state would become non-finite at t = {} under tau = {}; it stays at t = {}",
+                Num(t), Nums(tau.as_slice()), Num(time)
             ))),
         }
     }

@@ -70,11 +70,7 @@ impl Which {
     }
     /// Value reference by variable name.
     pub fn vr(self, name: &str) -> u32 {
-        let d = match self {
-            Which::Controller => ArmController::DESCRIPTION,
-            Which::Plant => ArmPlant::DESCRIPTION,
-        };
-        d.variables.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}")).value_reference
+        self.variable(name).value_reference
     }
 }
 
@@ -129,6 +125,14 @@ impl Fmu {
         unsafe { fmi2SetBoolean(self.c, vr.as_ptr(), vr.len(), v.as_ptr()) }
     }
 
+    /// The status of a read and the values it wrote.
+    pub fn try_get_real(&self, names: &[&str]) -> (fmi2Status, Vec<f64>) {
+        let vr: Vec<u32> = names.iter().map(|n| self.which.vr(n)).collect();
+        let mut out = vec![f64::NAN; vr.len()];
+        let status = unsafe { fmi2GetReal(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) };
+        (status, out)
+    }
+
     pub fn get_real(&self, names: &[&str]) -> Vec<f64> {
         let vr: Vec<u32> = names.iter().map(|n| self.which.vr(n)).collect();
         let mut out = vec![f64::NAN; vr.len()];
@@ -164,5 +168,97 @@ pub fn closed_loop(controller: &Fmu, plant: &Fmu, start: f64, h: f64, steps: usi
         assert_eq!(controller.step(t, h), OK, "{}", last_message(&controller.name));
         assert_eq!(plant.step(t, h), OK, "{}", last_message(&plant.name));
         t += h;
+    }
+}
+
+// FMU states --------------------------------------------------------------------------------
+
+pub fn get_state(f: &Fmu) -> fmi2FMUstate {
+    let mut s: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(f.c, &mut s) }, OK);
+    s
+}
+
+pub fn serialize(f: &Fmu, s: fmi2FMUstate) -> Vec<u8> {
+    let mut size = 0;
+    assert_eq!(unsafe { fmi2SerializedFMUstateSize(f.c, s, &mut size) }, OK);
+    let mut bytes = vec![0u8; size];
+    assert_eq!(unsafe { fmi2SerializeFMUstate(f.c, s, bytes.as_mut_ptr() as *mut fmi2Byte, size) }, OK);
+    bytes
+}
+
+pub fn deserialize(f: &Fmu, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate) {
+    let mut s: fmi2FMUstate = std::ptr::null_mut();
+    let status = unsafe { fmi2DeSerializeFMUstate(f.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s) };
+    (status, s)
+}
+
+pub fn free_state(f: &Fmu, mut s: fmi2FMUstate) {
+    assert_eq!(unsafe { fmi2FreeFMUstate(f.c, &mut s) }, OK);
+    assert!(s.is_null());
+}
+
+/// A serialized FMU state opened for tampering, the way an attacker with the layout would:
+/// fields rewritten, then the checksum recomputed so that only the validation can refuse it.
+pub struct Crafted {
+    pub bytes: Vec<u8>,
+    payload: usize,
+    reals: usize,
+    integers: usize,
+}
+
+impl Crafted {
+    pub fn open(bytes: Vec<u8>) -> Crafted {
+        let guid_len = u16::from_le_bytes([bytes[10], bytes[11]]) as usize;
+        let payload = 12 + guid_len + 4;
+        // state u16, time f64, stop flag u8, stop f64, outputs-stale u8, then the Real count.
+        let real_count_at = payload + 2 + 8 + 1 + 8 + 1;
+        let n_reals = u32::from_le_bytes(bytes[real_count_at..real_count_at + 4].try_into().unwrap()) as usize;
+        let reals = real_count_at + 4;
+        let integers = reals + 8 * n_reals + 4;
+        Crafted { bytes, payload, reals, integers }
+    }
+    pub fn state_code(mut self, code: u16) -> Self {
+        self.bytes[self.payload..self.payload + 2].copy_from_slice(&code.to_le_bytes());
+        self
+    }
+    pub fn time(mut self, t: f64) -> Self {
+        self.bytes[self.payload + 2..self.payload + 10].copy_from_slice(&t.to_le_bytes());
+        self
+    }
+    pub fn stop_time(mut self, t: Option<f64>) -> Self {
+        self.bytes[self.payload + 10] = t.is_some() as u8;
+        self.bytes[self.payload + 11..self.payload + 19].copy_from_slice(&t.unwrap_or(0.0).to_le_bytes());
+        self
+    }
+    pub fn real(mut self, slot: usize, x: f64) -> Self {
+        let at = self.reals + 8 * slot;
+        self.bytes[at..at + 8].copy_from_slice(&x.to_le_bytes());
+        self
+    }
+    pub fn integer(mut self, slot: usize, x: i32) -> Self {
+        let at = self.integers + 4 * slot;
+        self.bytes[at..at + 4].copy_from_slice(&x.to_le_bytes());
+        self
+    }
+    /// The bytes with a valid checksum.
+    pub fn seal(mut self) -> Vec<u8> {
+        let n = self.bytes.len() - 4;
+        let checksum = crc32fast::hash(&self.bytes[..n]);
+        self.bytes[n..].copy_from_slice(&checksum.to_le_bytes());
+        self.bytes
+    }
+}
+
+impl Which {
+    /// The variable of this name (its store slot, kind, range).
+    pub fn variable(self, name: &str) -> &'static ftc_fmu::models::description::Variable {
+        self.description().variables.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}"))
+    }
+    pub fn description(self) -> &'static ftc_fmu::models::description::ModelDescription {
+        match self {
+            Which::Controller => ArmController::DESCRIPTION,
+            Which::Plant => ArmPlant::DESCRIPTION,
+        }
     }
 }

@@ -1,4 +1,4 @@
-"""The paper's 2-DOF arm written once more in numpy, straight from EQUATIONS.md, as an
+"""The paper's 2-DOF arm written once more in numpy, straight from docs/equations.md, as an
 independent reference for the FMUs (it shares no code with the Rust core)."""
 
 import numpy as np
