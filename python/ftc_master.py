@@ -3,6 +3,10 @@
 At each communication point t_k (docs/equations.md, "The master loop"):
 get plant q -> set controller q -> get controller tau -> set plant tau -> doStep both to t_k + h.
 The reproduction script and the tests use this module, as a user's own script would.
+
+`closed_loop` runs the paper's cases on ArmPlant; `simulate` runs the same loop against any FMI 2.0
+co-simulation plant with Real outputs q[i] and Real inputs tau[i] (or names mapped onto those),
+optionally with an external reference computed in Python.
 """
 
 from __future__ import annotations
@@ -11,6 +15,7 @@ import shutil
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Callable
 
 import numpy as np
 from fmpy import extract, read_model_description
@@ -58,12 +63,21 @@ def load_preset(name_or_path: str | Path, fmu: Path = CONTROLLER_FMU) -> dict:
     return values
 
 
+class Interface:
+    """An FMU's model description, variables by name: what can be checked before instantiating."""
+
+    def __init__(self, fmu_path: Path | str, description=None):
+        self.path = Path(fmu_path)
+        self.description = description or read_model_description(str(self.path))
+        self.variables = {v.name: v for v in self.description.modelVariables}
+
+
 class Slave:
     """One instance of an FMU, with values set and read by variable name."""
 
-    def __init__(self, fmu_path: Path | str, instance_name: str, logger=None):
+    def __init__(self, fmu_path: Path | str, instance_name: str, logger=None, description=None):
         self.path = Path(fmu_path)
-        self.description = read_model_description(str(self.path))
+        self.description = description or read_model_description(str(self.path))
         self.variables = {v.name: v for v in self.description.modelVariables}
         self._unzipped = extract(str(self.path))
         self.fmu = FMU2Slave(guid=self.description.guid, unzipDirectory=self._unzipped,
@@ -111,6 +125,11 @@ class Run:
     t: np.ndarray
     plant: dict = field(default_factory=dict)       # plant output name -> samples
     controller: dict = field(default_factory=dict)  # controller output name -> samples
+    q_names: tuple = ("q[1]", "q[2]")               # the plant's joint positions, joint 1 first
+
+    @property
+    def joints(self) -> int:
+        return len(self.q_names)
 
     def rmse(self, start: float = 3.0, measured: bool = True) -> np.ndarray:
         """RMSE per joint of q - q_des over t >= start (the paper's Table 2 metric), of the
@@ -119,6 +138,21 @@ class Run:
         q = "q" if measured else "q_true"
         e = np.stack([self.plant[f"{q}[1]"] - self.controller["q_des[1]"],
                       self.plant[f"{q}[2]"] - self.controller["q_des[2]"]])[:, mask]
+        return np.sqrt(np.mean(e ** 2, axis=1))
+
+    def tracking_rmse(self, start: float = 0.0, stop: float | None = None) -> np.ndarray:
+        """RMSE per joint of the plant's q[i] (under its own name, `q_names`) minus the
+        controller's q_des[i], over start <= t <= stop (to the end when stop is None)."""
+        missing = [n for n in self.q_names if n not in self.plant]
+        missing += [f"controller q_des[{i}]" for i in range(1, self.joints + 1) if f"q_des[{i}]" not in self.controller]
+        if missing:
+            raise ValueError(f"tracking_rmse needs {missing} in the record")
+        mask = self.t >= start - 1e-9
+        if stop is not None:
+            mask &= self.t <= stop + 1e-9
+        if not mask.any():
+            raise ValueError(f"no sample in [{start}, {stop}]: the run covers [{self.t[0]}, {self.t[-1]}]")
+        e = np.stack([self.plant[q] - self.controller[f"q_des[{i}]"] for i, q in enumerate(self.q_names, 1)])[:, mask]
         return np.sqrt(np.mean(e ** 2, axis=1))
 
     def columns(self) -> dict:
@@ -132,21 +166,51 @@ def run_loop(ctrl: Slave, plant: Slave, vr_plant_out, vr_ctrl_q, vr_ctrl_out, vr
 
     delay = 1 models a one-sample computation delay: the torque computed at t_k is applied over
     [t_k+1, t_k+2), and zero torque over the first step. The controller is not told."""
+    return _exchange(ctrl, plant, vr_plant_out, vr_ctrl_q, vr_ctrl_out, vr_plant_tau, h, steps, delay=delay)
+
+
+def _exchange(ctrl: Slave, plant: Slave, vr_plant_out, vr_ctrl_q, vr_ctrl_out, vr_plant_tau, h: float, steps: int,
+              delay: int = 0, start_time: float = 0.0, reference=None, vr_ctrl_ref=None):
+    """run_loop for n = len(vr_ctrl_q) joints: the first n plant outputs read are the positions,
+    the first n controller outputs read the torques. With `reference` (t -> q_ref, qdot_ref,
+    qddot_ref), those 3n values are set on `vr_ctrl_ref` after q and before tau is read."""
+    n = len(vr_ctrl_q)
     plant_log = np.empty((steps + 1, len(vr_plant_out)))
     ctrl_log = np.empty((steps + 1, len(vr_ctrl_out)))
-    pending = [[0.0, 0.0]] * delay
+    pending = [[0.0] * n] * delay
     for k in range(steps + 1):
-        t = k * h
+        t = start_time + k * h
         plant_log[k] = y = plant.fmu.getReal(vr_plant_out)
-        ctrl.fmu.setReal(vr_ctrl_q, y[:2])
+        ctrl.fmu.setReal(vr_ctrl_q, y[:n])
+        if reference is not None:
+            ctrl.fmu.setReal(vr_ctrl_ref, _reference_values(reference, t, n))
         ctrl_log[k] = u = ctrl.fmu.getReal(vr_ctrl_out)
         if k == steps:
             break
-        pending.append(u[:2])
+        pending.append(u[:n])
         plant.fmu.setReal(vr_plant_tau, pending.pop(0))
-        ctrl.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
-        plant.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        for s in (ctrl, plant):
+            try:
+                s.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+            except FMICallException as e:
+                if hasattr(e, "add_note"):  # Python 3.11: say which FMU refused, keep the exception
+                    e.add_note(f"{s.path.name} (instance {s.fmu.instanceName!r}) refused the step from t = {t} of {h} s")
+                raise
     return plant_log, ctrl_log
+
+
+def _reference_values(reference, t: float, n: int) -> list:
+    """q_ref, qdot_ref, qddot_ref of the callable at t, flattened, each checked to have n entries."""
+    parts = reference(t)
+    if len(parts) != 3:
+        raise ValueError(f"reference({t}) must return (q_ref, qdot_ref, qddot_ref), got {len(parts)} items")
+    values = []
+    for what, part in zip(("q_ref", "qdot_ref", "qddot_ref"), parts):
+        part = [float(x) for x in np.ravel(part)]
+        if len(part) != n:
+            raise ValueError(f"reference({t}): {what} has {len(part)} entries, the controller has {n} joints")
+        values += part
+    return values
 
 
 def closed_loop(law: str = "Proposed", fault: str = "abrupt", h: float = 1e-3, stop_time: float = 30.0,
@@ -156,28 +220,180 @@ def closed_loop(law: str = "Proposed", fault: str = "abrupt", h: float = 1e-3, s
     """Runs the paper's loop from t = 0 to stop_time with communication step h. `preset` names a
     controller parameter set (presets/*.ssv) applied first; `controller_values` and `law` win over
     it; `delay` is the computation delay in samples (see run_loop)."""
-    ctrl = Slave(controller_fmu, "controller")
-    plant = Slave(plant_fmu, "plant")
+    return simulate(controller_fmu, plant_fmu, stop_time=stop_time, h=h,
+                    controller_values={**(load_preset(preset, controller_fmu) if preset else {}), "law": LAWS[law],
+                                       **(controller_values or {})},
+                    plant_values={"fault": FAULTS[fault], **(plant_values or {})},
+                    record={"plant": PLANT_OUTPUTS, "controller": CONTROLLER_OUTPUTS}, delay=delay)
+
+
+# The controller's side of the wiring: its inputs and outputs per joint.
+_CONTROLLER_Q, _CONTROLLER_TAU = "q[{i}]", "tau[{i}]"
+_CONTROLLER_REFERENCE = ("q_ref[{i}]", "qdot_ref[{i}]", "qddot_ref[{i}]")
+_EXTERNAL_REFERENCE = 2  # the controller's `reference` enumeration: paper 1, external 2
+
+
+def _describe(slave: Slave, role: str) -> str:
+    return f"{role} FMU {slave.path.name} (model {slave.description.modelName!r})"
+
+
+def _reals(slave: Slave, causality: str | None) -> list:
+    return [v.name for v in slave.description.modelVariables
+            if v.type == "Real" and (causality is None or v.causality == causality)]
+
+
+def _check_real(slave: Slave, role: str, name: str, causality: str | None, why: str):
+    """Raises ValueError unless `slave` has a Real variable `name` of that causality (None: any)."""
+    v = slave.variables.get(name)
+    if v is not None and v.type == "Real" and (causality is None or v.causality == causality):
+        return
+    kind = f"Real {causality}" if causality else "Real variable"
+    found = "" if v is None else f" ({name!r} is a {v.type} {v.causality})"
+    have = _reals(slave, causality)
+    raise ValueError(f"{_describe(slave, role)} has no {kind} {name!r} ({why}){found}; "
+                     f"its {kind}s are: {', '.join(have) if have else 'none'}")
+
+
+def _count(slave: Slave, pattern: str, causality: str) -> int:
+    """How many of pattern.format(i=1), (i=2), ... are Real variables of that causality, in a row."""
+    n = 0
+    while (v := slave.variables.get(pattern.format(i=n + 1))) is not None and v.type == "Real" and v.causality == causality:
+        n += 1
+    return n
+
+
+def _plant_names(plant: Slave, names: dict | None, n: int, controller_label: str) -> dict:
+    """The plant's names of q[1..n] (outputs) and tau[1..n] (inputs), from `names`:
+    {"q": "theta_{i}" or [...], "tau": "torque_{i}" or [...]}; a missing key keeps q[{i}] / tau[{i}]."""
+    names = dict(names or {})
+    unknown = set(names) - {"q", "tau"}
+    if unknown:
+        raise ValueError(f"names: unknown keys {sorted(unknown)}; the keys are 'q' (plant outputs) and 'tau' (plant inputs)")
+    out = {}
+    for key, causality, default in (("q", "output", "q[{i}]"), ("tau", "input", "tau[{i}]")):
+        spec = names.get(key, default)
+        if isinstance(spec, str):
+            if "{i}" not in spec:
+                raise ValueError(f"names[{key!r}] = {spec!r}: a pattern must contain '{{i}}' (the joint, from 1), "
+                                 f"or give a list of {n} names")
+            listed = [spec.format(i=i) for i in range(1, n + 1)]
+            found = _count(plant, spec, causality)
+            if found == 0:
+                _check_real(plant, "plant", listed[0], causality, f"the {key} of joint 1, from names[{key!r}] = {spec!r}")
+            if found != n:
+                have = ", ".join(_reals(plant, causality))
+                raise ValueError(f"{_describe(plant, 'plant')} has {found} joints by its Real {causality}s {spec!r} "
+                                 f"({', '.join(spec.format(i=i) for i in range(1, found + 1))}), but {controller_label} "
+                                 f"has {n}: the joint counts must match (its Real {causality}s are: {have})")
+        else:
+            listed = [str(x) for x in spec]
+            if len(listed) != n:
+                raise ValueError(f"names[{key!r}] lists {len(listed)} plant variables, but {controller_label} has {n} "
+                                 f"joints: the joint counts must match")
+            for i, name in enumerate(listed, 1):
+                _check_real(plant, "plant", name, causality, f"the {key} of joint {i}, from names[{key!r}]")
+        out[key] = listed
+    return out
+
+
+def simulate(controller_fmu: Path | str, plant_fmu: Path | str, *, stop_time: float = 30.0, h: float = 1e-3,
+             controller_values: dict | None = None, plant_values: dict | None = None, joints: int | None = None,
+             names: dict | None = None, reference: Callable[[float], tuple] | None = None,
+             record: dict | None = None, start_time: float = 0.0, delay: int = 0) -> Run:
+    """The controller FMU against any FMI 2.0 co-simulation plant, from start_time to stop_time
+    with communication step h, in run_loop's order at every t_k: get plant q -> set controller q
+    -> (set the reference) -> get controller tau -> set plant tau -> doStep controller, doStep plant.
+    During initialisation the controller's q is set from the plant's (the observer starts there).
+
+    - joints: the number of joints n, if given checked against the controller's q[1..n] inputs.
+    - names: the plant's variables, if not its Real outputs q[i] and Real inputs tau[i]:
+      {"q": "theta_{i}", "tau": "torque_{i}"} (i = 1..n) or explicit lists of n names.
+    - reference: None = the controller's built-in reference; or a callable t -> (q_ref, qdot_ref,
+      qddot_ref), each n floats: the controller's `reference` is set to external (2) and its
+      q_ref[i], qdot_ref[i], qddot_ref[i] are set at every t_k (and during initialisation).
+    - record: {"plant": [...], "controller": [...]} Real variables logged at every t_k; a side left
+      out keeps its default (plant: its q's; controller: tau[i], q_des[i], e[i]).
+    - delay: as in run_loop (samples of computation delay, zero torque meanwhile).
+
+    Returns a Run (t, plant, controller, q_names = the plant's q's): run.tracking_rmse(start, stop)."""
+    if reference is not None and not callable(reference):
+        raise TypeError(f"reference must be None (the controller's built-in one) or a callable t -> "
+                        f"(q_ref, qdot_ref, qddot_ref), not {type(reference).__name__}")
+    # Every name is checked on the model descriptions, before anything is instantiated.
+    ci, pi = Interface(controller_fmu), Interface(plant_fmu)
+    n = _count(ci, _CONTROLLER_Q, "input")
+    controller_label = _describe(ci, "controller")
+    if n == 0:
+        _check_real(ci, "controller", _CONTROLLER_Q.format(i=1), "input", "its joint positions q[i]")
+    if joints is not None and joints != n:
+        raise ValueError(f"joints = {joints}, but {controller_label} has {n} (inputs q[1..{n}]): "
+                         f"the joint counts must match")
+    ctrl_q = [_CONTROLLER_Q.format(i=i) for i in range(1, n + 1)]
+    ctrl_tau = [_CONTROLLER_TAU.format(i=i) for i in range(1, n + 1)]
+    for i, name in enumerate(ctrl_tau, 1):
+        _check_real(ci, "controller", name, "output", f"the torque of joint {i}")
+    wiring = _plant_names(pi, names, n, controller_label)
+
+    ctrl_values = dict(controller_values or {})
+    ctrl_ref = []
+    if reference is not None:
+        if ctrl_values.get("reference", _EXTERNAL_REFERENCE) != _EXTERNAL_REFERENCE:
+            raise ValueError(f"controller_values sets reference = {ctrl_values['reference']}, but a reference "
+                             f"callable needs the external one ({_EXTERNAL_REFERENCE})")
+        if "reference" not in ci.variables:
+            raise ValueError(f"{controller_label} has no parameter 'reference' to select an external reference")
+        ctrl_values["reference"] = _EXTERNAL_REFERENCE
+        ctrl_ref = [p.format(i=i) for p in _CONTROLLER_REFERENCE for i in range(1, n + 1)]
+        for name in ctrl_ref:
+            _check_real(ci, "controller", name, "input", "an external reference input")
+
+    record = dict(record or {})
+    unknown = set(record) - {"plant", "controller"}
+    if unknown:
+        raise ValueError(f"record: unknown keys {sorted(unknown)}; the keys are 'plant' and 'controller'")
+    plant_rec = list(dict.fromkeys(record.get("plant", wiring["q"])))
+    ctrl_rec = list(dict.fromkeys(record.get("controller", [f"{p}[{i}]" for p in ("tau", "q_des", "e")
+                                                             for i in range(1, n + 1)])))
+    for name in plant_rec:
+        _check_real(pi, "plant", name, None, "in record['plant']")
+    for name in ctrl_rec:
+        _check_real(ci, "controller", name, None, "in record['controller']")
+    # What the loop reads: the wired variables first, then the rest of the record.
+    plant_read = wiring["q"] + [x for x in plant_rec if x not in wiring["q"]]
+    ctrl_read = ctrl_tau + [x for x in ctrl_rec if x not in ctrl_tau]
+
+    if not h > 0.0 or not stop_time >= start_time:
+        raise ValueError(f"need h > 0 and stop_time >= start_time, got h = {h}, [{start_time}, {stop_time}]")
+
+    ctrl = Slave(ci.path, "controller", description=ci.description)
+    try:
+        plant = Slave(pi.path, "plant", description=pi.description)
+    except BaseException:
+        ctrl.free()
+        raise
     try:
         for s in (ctrl, plant):
-            s.fmu.setupExperiment(startTime=0.0, stopTime=stop_time)
-        ctrl.set({**(load_preset(preset, controller_fmu) if preset else {}), "law": LAWS[law], **(controller_values or {})})
-        plant.set({"fault": FAULTS[fault], **(plant_values or {})})
+            s.fmu.setupExperiment(startTime=start_time, stopTime=stop_time)
+        ctrl.set(ctrl_values)
+        plant.set(plant_values or {})
         for s in (ctrl, plant):
             s.fmu.enterInitializationMode()
-        vr_plant_q, vr_ctrl_q = plant.vrs(["q[1]", "q[2]"]), ctrl.vrs(["q[1]", "q[2]"])
-        vr_plant_tau = plant.vrs(["tau[1]", "tau[2]"])
+        vr_plant_q, vr_ctrl_q = plant.vrs(wiring["q"]), ctrl.vrs(ctrl_q)
         # The observer starts at the measured position: x_hat1(0) = q(0).
         ctrl.fmu.setReal(vr_ctrl_q, plant.fmu.getReal(vr_plant_q))
+        if reference is not None:
+            ctrl.fmu.setReal(ctrl.vrs(ctrl_ref), _reference_values(reference, start_time, n))
         for s in (ctrl, plant):
             s.fmu.exitInitializationMode()
 
-        steps = int(round(stop_time / h))
-        plant_log, ctrl_log = run_loop(ctrl, plant, plant.vrs(PLANT_OUTPUTS), vr_ctrl_q, ctrl.vrs(CONTROLLER_OUTPUTS),
-                                       vr_plant_tau, h, steps, delay)
-        return Run(t=np.arange(steps + 1) * h,
-                   plant={n: plant_log[:, i] for i, n in enumerate(PLANT_OUTPUTS)},
-                   controller={n: ctrl_log[:, i] for i, n in enumerate(CONTROLLER_OUTPUTS)})
+        steps = int(round((stop_time - start_time) / h))
+        plant_log, ctrl_log = _exchange(ctrl, plant, plant.vrs(plant_read), vr_ctrl_q, ctrl.vrs(ctrl_read),
+                                        plant.vrs(wiring["tau"]), h, steps, delay=delay, start_time=start_time,
+                                        reference=reference, vr_ctrl_ref=ctrl.vrs(ctrl_ref))
+        return Run(t=start_time + np.arange(steps + 1) * h,
+                   plant={name: plant_log[:, plant_read.index(name)] for name in plant_rec},
+                   controller={name: ctrl_log[:, ctrl_read.index(name)] for name in ctrl_rec},
+                   q_names=tuple(wiring["q"]))
     finally:
         ctrl.free()
         plant.free()
