@@ -346,6 +346,7 @@ def simulate(controller_fmu: Path | str, plant_fmu: Path | str, *, stop_time: fl
         ctrl_ref = [p.format(i=i) for p in _CONTROLLER_REFERENCE for i in range(1, n + 1)]
         for name in ctrl_ref:
             _check_real(ci, "controller", name, "input", "an external reference input")
+        ref_start = _reference_values(reference, start_time, n)  # checked before anything is instantiated
 
     record = dict(record or {})
     unknown = set(record) - {"plant", "controller"}
@@ -382,7 +383,7 @@ def simulate(controller_fmu: Path | str, plant_fmu: Path | str, *, stop_time: fl
         # The observer starts at the measured position: x_hat1(0) = q(0).
         ctrl.fmu.setReal(vr_ctrl_q, plant.fmu.getReal(vr_plant_q))
         if reference is not None:
-            ctrl.fmu.setReal(ctrl.vrs(ctrl_ref), _reference_values(reference, start_time, n))
+            ctrl.fmu.setReal(ctrl.vrs(ctrl_ref), ref_start)
         for s in (ctrl, plant):
             s.fmu.exitInitializationMode()
 
