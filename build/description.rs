@@ -241,7 +241,7 @@ pub fn check(path: &str, model: &str, d: &Description) {
             ("calculatedParameter", "fixed" | "tunable") => {}
             (c, var) => fail(path, &format!("{n}: causality {c} with variability {var} is not supported")),
         }
-        if v.kind == "Real" {
+        if v.kind == "Real" || v.kind == "Integer" {
             let num = |s: &Option<String>, what: &str| {
                 s.as_deref().map(|s| s.parse::<f64>().unwrap_or_else(|_| fail(path, &format!("{n}: {what} \"{s}\" is not a number"))))
             };

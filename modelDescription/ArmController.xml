@@ -45,34 +45,6 @@
     <Unit name="s"><BaseUnit s="1"/></Unit>
   </UnitDefinitions>
 
-  <TypeDefinitions>
-    <SimpleType name="ControlLaw" description="Which control law computes tau">
-      <Enumeration>
-        <Item name="CTC" value="1" description="Computed-torque control on the observer's velocity estimate, no compensation (baseline 1)"/>
-        <Item name="CTC_ESO" value="2" description="Computed-torque control with the traditional ESO compensator -M*zeta_hat (baseline 2, Appendix A)"/>
-        <Item name="Proposed" value="3" description="Computed-torque control with the proposed compensator -M*(a2*(q - q_hat) + zeta_hat) (eq. 16)"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="ReferenceSource" description="Where the tracked reference comes from">
-      <Enumeration>
-        <Item name="paper" value="1" description="The paper's built-in desired trajectory xd(t)"/>
-        <Item name="external" value="2" description="The inputs q_ref, qdot_ref, qddot_ref"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="ObserverForm" description="How the observer gains a1, a2, a3 are set">
-      <Enumeration>
-        <Item name="paper" value="1" description="a_i = gamma_i / epsilon^i (eq. 5)"/>
-        <Item name="bandwidth" value="2" description="a1 = 3 omega_o, a2 = 3 omega_o^2, a3 = omega_o^3: all observer poles at -omega_o"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="GainForm" description="How the tracking gains kp, kv are set">
-      <Enumeration>
-        <Item name="paper" value="1" description="kp and kv as given"/>
-        <Item name="bandwidth" value="2" description="kp = omega_c^2, kv = 2 omega_c: a critically damped double pole at -omega_c"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
-
   <LogCategories>
     <Category name="logStatusWarning" description="Messages of calls that return fmi2Warning"/>
     <Category name="logStatusDiscard" description="Messages of calls that return fmi2Discard"/>
@@ -120,11 +92,11 @@
     <!-- 33 --><ScalarVariable name="I1" valueReference="33" causality="parameter" variability="fixed" description="Nominal moment of inertia of link 1 about its centre of mass"><Real unit="kg.m2" min="0" start="1"/></ScalarVariable>
     <!-- 34 --><ScalarVariable name="I2" valueReference="34" causality="parameter" variability="fixed" description="Nominal moment of inertia of link 2 about its centre of mass"><Real unit="kg.m2" min="0" start="0.8"/></ScalarVariable>
     <!-- 35 --><ScalarVariable name="g" valueReference="35" causality="parameter" variability="fixed" description="Nominal gravitational acceleration"><Real unit="m/s2" min="0" start="9.81"/></ScalarVariable>
-    <!-- 36 --><ScalarVariable name="law" valueReference="36" causality="parameter" variability="tunable" description="Control law: CTC (1), CTC_ESO (2) or Proposed (3)"><Enumeration declaredType="ControlLaw" start="3"/></ScalarVariable>
-    <!-- 37 --><ScalarVariable name="reference" valueReference="37" causality="parameter" variability="fixed" description="Reference source: the paper's trajectory (1) or the external inputs (2)"><Enumeration declaredType="ReferenceSource" start="1"/></ScalarVariable>
-    <!-- 38 --><ScalarVariable name="observer_form" valueReference="38" causality="parameter" variability="tunable" description="Observer gains: paper (1, from gamma and epsilon) or bandwidth (2, all poles at -omega_o)"><Enumeration declaredType="ObserverForm" start="1"/></ScalarVariable>
+    <!-- 36 --><ScalarVariable name="law" valueReference="36" causality="parameter" variability="tunable" description="Control law: 1 = CTC (computed torque on the velocity estimate, no compensation), 2 = CTC_ESO (the traditional ESO compensator -M*zeta_hat, Appendix A), 3 = Proposed (-M*(a2*(q - q_hat) + zeta_hat), eq. 16)"><Integer min="1" max="3" start="3"/></ScalarVariable>
+    <!-- 37 --><ScalarVariable name="reference" valueReference="37" causality="parameter" variability="fixed" description="Reference source: 1 = paper (the paper's desired trajectory xd(t)), 2 = external (the inputs q_ref, qdot_ref, qddot_ref)"><Integer min="1" max="2" start="1"/></ScalarVariable>
+    <!-- 38 --><ScalarVariable name="observer_form" valueReference="38" causality="parameter" variability="tunable" description="Observer gains: 1 = paper (a_i = gamma_i/epsilon^i, eq. 5), 2 = bandwidth (a1 = 3 omega_o, a2 = 3 omega_o^2, a3 = omega_o^3: all poles at -omega_o)"><Integer min="1" max="2" start="1"/></ScalarVariable>
     <!-- 39 --><ScalarVariable name="omega_o" valueReference="39" causality="parameter" variability="tunable" description="Observer bandwidth, used when observer_form = bandwidth"><Real unit="rad/s" min="0" start="150"/></ScalarVariable>
-    <!-- 40 --><ScalarVariable name="gain_form" valueReference="40" causality="parameter" variability="tunable" description="Tracking gains: paper (1, kp and kv) or bandwidth (2, kp = omega_c^2, kv = 2 omega_c)"><Enumeration declaredType="GainForm" start="1"/></ScalarVariable>
+    <!-- 40 --><ScalarVariable name="gain_form" valueReference="40" causality="parameter" variability="tunable" description="Tracking gains: 1 = paper (kp and kv as given), 2 = bandwidth (kp = omega_c^2, kv = 2 omega_c: a critically damped double pole at -omega_c)"><Integer min="1" max="2" start="1"/></ScalarVariable>
     <!-- 41 --><ScalarVariable name="omega_c" valueReference="41" causality="parameter" variability="tunable" description="Tracking bandwidth, used when gain_form = bandwidth"><Real unit="rad/s" min="0" start="70"/></ScalarVariable>
     <!-- 42 --><ScalarVariable name="tau_f" valueReference="42" causality="parameter" variability="tunable" description="Time constant of a first-order low-pass on the proposed law's a2 (q - q_hat) term (0 = no filter)"><Real unit="s" min="0" start="0"/></ScalarVariable>
     <!-- 43 --><ScalarVariable name="saturate" valueReference="43" causality="parameter" variability="tunable" description="Clip the commanded torque to [-tau_max, tau_max]; the observer is fed the clipped torque"><Boolean start="false"/></ScalarVariable>
@@ -136,6 +108,8 @@
     <!-- 49 --><ScalarVariable name="eso_gain[3]" valueReference="49" causality="calculatedParameter" variability="tunable" initial="calculated" description="Observer gain a3 in effect"><Real unit="1/s3"/></ScalarVariable>
     <!-- 50 --><ScalarVariable name="kp_used" valueReference="50" causality="calculatedParameter" variability="tunable" initial="calculated" description="Proportional gain in effect"><Real unit="1/s2"/></ScalarVariable>
     <!-- 51 --><ScalarVariable name="kv_used" valueReference="51" causality="calculatedParameter" variability="tunable" initial="calculated" description="Velocity gain in effect"><Real unit="1/s"/></ScalarVariable>
+    <!-- 52 --><ScalarVariable name="sample_period" valueReference="52" causality="parameter" variability="fixed" description="The controller's own sample period: it ticks at startTime + n*sample_period whatever the communication step; the observer takes one forward-Euler step per tick, which must stay below its stability limit"><Real unit="s" min="1e-6" max="1" start="0.001"/></ScalarVariable>
+    <!-- 53 --><ScalarVariable name="input_delay" valueReference="53" causality="parameter" variability="fixed" description="Samples by which the measured q lags: 0 = the q set at a communication point is q at that point (a Gauss-Seidel master), 1 = it is q one sample earlier (a Jacobi master such as libcosim's, or a computation delay), and the controller compensates"><Integer min="0" max="1" start="0"/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

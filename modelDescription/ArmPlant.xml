@@ -42,16 +42,6 @@
     <Unit name="1/s"><BaseUnit s="-1"/></Unit>
   </UnitDefinitions>
 
-  <TypeDefinitions>
-    <SimpleType name="FaultProfile" description="Which actuator fault Phi = kappa(t - Tf) Theta acts (eq. 3)">
-      <Enumeration>
-        <Item name="none" value="0" description="No fault"/>
-        <Item name="incipient" value="1" description="Incipient fault with state-dependent Theta (the paper's case 1)"/>
-        <Item name="abrupt" value="2" description="Abrupt fault with constant Theta (the paper's case 2)"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
-
   <LogCategories>
     <Category name="logStatusWarning" description="Messages of calls that return fmi2Warning"/>
     <Category name="logStatusDiscard" description="Messages of calls that return fmi2Discard"/>
@@ -89,7 +79,7 @@
     <!-- 23 --><ScalarVariable name="qdot0[2]" valueReference="23" causality="parameter" variability="fixed" description="Initial velocity of joint 2"><Real unit="rad/s" start="0"/></ScalarVariable>
     <!-- 24 --><ScalarVariable name="friction" valueReference="24" causality="parameter" variability="fixed" description="Joint friction Fr(qdot) acts (eq. 2)"><Boolean start="true"/></ScalarVariable>
     <!-- 25 --><ScalarVariable name="disturbance" valueReference="25" causality="parameter" variability="fixed" description="External disturbance tau_d(q, t) acts (eq. 2)"><Boolean start="true"/></ScalarVariable>
-    <!-- 26 --><ScalarVariable name="fault" valueReference="26" causality="parameter" variability="fixed" description="Which actuator fault acts: none (0), incipient (1, the paper's case 1) or abrupt (2, case 2)"><Enumeration declaredType="FaultProfile" start="0"/></ScalarVariable>
+    <!-- 26 --><ScalarVariable name="fault" valueReference="26" causality="parameter" variability="fixed" description="Which actuator fault acts: 0 = none, 1 = incipient (state-dependent Theta, the paper's case 1), 2 = abrupt (constant Theta, case 2)"><Integer min="0" max="2" start="0"/></ScalarVariable>
     <!-- 27 --><ScalarVariable name="incipient.Tf[1]" valueReference="27" causality="parameter" variability="fixed" description="Onset time of the incipient fault on joint 1"><Real unit="s" min="0" start="15"/></ScalarVariable>
     <!-- 28 --><ScalarVariable name="incipient.Tf[2]" valueReference="28" causality="parameter" variability="fixed" description="Onset time of the incipient fault on joint 2"><Real unit="s" min="0" start="20"/></ScalarVariable>
     <!-- 29 --><ScalarVariable name="incipient.rate[1]" valueReference="29" causality="parameter" variability="fixed" description="Growth rate of the incipient fault on joint 1"><Real unit="1/s" min="0" start="8"/></ScalarVariable>

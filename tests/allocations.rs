@@ -51,7 +51,7 @@ unsafe fn cycle(controller: &Fmu, plant: &Fmu, v: &[Vec<u32>; 4], t: f64) {
     assert_eq!(fmi2SetReal(controller.c, v[1].as_ptr(), 2, q.as_ptr()), OK);
     assert_eq!(fmi2GetReal(controller.c, v[2].as_ptr(), 2, tau.as_mut_ptr()), OK);
     assert_eq!(fmi2SetReal(plant.c, v[3].as_ptr(), 2, tau.as_ptr()), OK);
-    assert_eq!(fmi2DoStep(controller.c, t, 1e-3, 1), OK);
+    assert_eq!(fmi2DoStep(controller.c, t, 1e-3, 1), OK, "{}", last_message(&controller.name));
     assert_eq!(fmi2DoStep(plant.c, t, 1e-3, 1), OK);
 }
 

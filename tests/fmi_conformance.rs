@@ -142,7 +142,7 @@ fn unknown_references_and_wrong_types_are_named() {
     let law = Which::Controller.vr("law");
     assert_eq!(unsafe { fmi2GetReal(f.c, [law].as_ptr(), 1, v.as_mut_ptr()) }, ERROR);
     let m = last_message("rule3-type");
-    assert!(m.contains("fmi2GetReal: value reference 36 (law) is of type Enumeration, not Real: use the fmi2Get/fmi2Set functions for Integer"), "{m}");
+    assert!(m.contains("fmi2GetReal: value reference 36 (law) is of type Integer, not Real: use the fmi2Get/fmi2Set functions for Integer"), "{m}");
     let f = Fmu::ready(Which::Controller, "rule3-type2");
     assert_eq!(unsafe { fmi2SetBoolean(f.c, [Which::Controller.vr("kp")].as_ptr(), 1, [1].as_ptr()) }, ERROR);
     assert!(last_message("rule3-type2").contains("(kp) is of type Real, not Boolean"));
@@ -281,28 +281,35 @@ fn instantiate_refuses_what_it_cannot_serve_and_logs_why() {
 // Rule 5 ------------------------------------------------------------------------------------
 
 #[test]
-fn a_step_beyond_the_observers_euler_limit_is_discarded_and_the_state_kept() {
-    let f = Fmu::ready(Which::Controller, "rule5-euler");
-    let before = f.get_real(&["q_hat[1]", "qdot_hat[1]", "zeta_hat[1]"]);
-    assert_eq!(f.step(0.0, 0.01), DISCARD);
-    let m = last_message("rule5-euler");
-    assert!(m.contains("exceeds the forward-Euler stability limit 0.00298") && m.contains(" s of the observer"), "{m}");
-    assert_eq!(state(&f), State::StepFailed);
-    assert_eq!(f.get_real(&["q_hat[1]", "qdot_hat[1]", "zeta_hat[1]"]), before);
-    let mut t = -1.0;
-    assert_eq!(unsafe { fmi2GetRealStatus(f.c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut t) }, OK);
-    assert_eq!(t, 0.0);
+fn a_sample_period_beyond_the_observers_euler_limit_is_refused_naming_the_limit() {
+    let f = Fmu::new(Which::Controller, "rule5-euler");
+    assert_eq!(f.setup(0.0, None), OK);
+    for bad in [0.005, 0.003, 1.0] {
+        assert_eq!(f.set_real(&["sample_period"], &[bad]), ERROR, "{bad}");
+        let m = last_message("rule5-euler");
+        assert!(m.contains("is not below the forward-Euler stability limit 0.00298") && m.contains(" s of the observer"), "{m}");
+        unsafe { fmi2Reset(f.c) };
+    }
+    for bad in [0.0, -1e-3, f64::NAN, 1e-9] {
+        assert_eq!(f.set_real(&["sample_period"], &[bad]), ERROR, "{bad}");
+        unsafe { fmi2Reset(f.c) };
+    }
+    // Inside the limit, any communication step is taken: the controller runs its own ticks.
+    assert_eq!(f.set_real(&["sample_period"], &[0.002]), OK);
+    assert_eq!(unsafe { (fmi2EnterInitializationMode(f.c), fmi2ExitInitializationMode(f.c)) }, (OK, OK));
+    assert_eq!(f.step(0.0, 0.032), OK, "{}", last_message("rule5-euler"));
+    assert_eq!(f.step(0.032, 1.0), OK, "{}", last_message("rule5-euler"));
 }
 
 #[test]
 fn a_bandwidth_observer_beyond_its_euler_limit_names_the_bound_on_omega_o() {
     let f = Fmu::ready(Which::Controller, "rule5-bandwidth");
     assert_eq!(f.set_integer(&["observer_form"], &[2]), OK);
-    assert_eq!(f.set_real(&["omega_o"], &[2500.0]), OK);
-    assert_eq!(f.get_real(&["eso_gain[1]"]), vec![7500.0]);
-    assert_eq!(f.step(0.0, 1e-3), DISCARD);
+    assert_eq!(f.set_real(&["omega_o"], &[1999.0]), OK);
+    assert_eq!(f.get_real(&["eso_gain[1]"]), vec![5997.0]);
+    assert_eq!(f.set_real(&["omega_o"], &[2500.0]), ERROR);
     let m = last_message("rule5-bandwidth");
-    assert!(m.contains("stability limit 0.0008 s") && m.contains("omega_o must stay below 2/h = 2000 rad/s"), "{m}");
+    assert!(m.contains("stability limit 0.0008 s") && m.contains("omega_o must stay below 2/sample_period = 2000 rad/s"), "{m}");
 }
 
 #[test]

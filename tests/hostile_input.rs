@@ -23,7 +23,11 @@ fn returns_within(limit: Duration, body: impl FnOnce() + Send + 'static) {
     match finished.recv_timeout(limit) {
         Ok(()) => worker.join().expect("the case panicked"),
         Err(mpsc::RecvTimeoutError::Disconnected) => std::panic::resume_unwind(worker.join().unwrap_err()),
-        Err(mpsc::RecvTimeoutError::Timeout) => panic!("the calls did not return within {limit:?}: a hang"),
+        Err(mpsc::RecvTimeoutError::Timeout) => {
+            // The hung thread cannot be stopped, and would keep the test binary alive: end it.
+            eprintln!("a case did not return within {limit:?}: a hang");
+            std::process::exit(1);
+        }
     }
 }
 

@@ -8,6 +8,7 @@ pub mod eso;
 pub mod manipulator;
 pub mod num;
 pub mod plant;
+pub mod sampled;
 pub mod sensor;
 pub mod trajectory;
 pub mod uncertainty;

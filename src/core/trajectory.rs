@@ -33,22 +33,22 @@ impl Trajectory<2> for PaperTrajectory {
     }
 }
 
-/// Blends from a resting start position into another trajectory over `duration`, with the
+/// Blends from a resting start position into a target reference over `duration`, with the
 /// quintic s(τ) = 10τ³ − 15τ⁴ + 6τ⁵: r = p0 + s (x(t) − p0). Position, velocity and acceleration
-/// are continuous, start at (p0, 0, 0) and join x at t0 + duration.
+/// are continuous, start at (p0, 0, 0) and join x at t0 + duration. The target is any reference
+/// known at t: a trajectory's, or an external one given sample by sample.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Blend<const N: usize, T> {
+pub struct Ramp<const N: usize> {
     pub from: Vector<N>,
     pub start: f64,
+    /// 0 for no ramp: the target as it is.
     pub duration: f64,
-    pub into: T,
 }
 
-impl<const N: usize, T: Trajectory<N>> Trajectory<N> for Blend<N, T> {
-    fn at(&self, t: f64) -> Reference<N> {
-        let target = self.into.at(t);
+impl<const N: usize> Ramp<N> {
+    pub fn apply(&self, t: f64, target: Reference<N>) -> Reference<N> {
         let tau = (t - self.start) / self.duration;
-        if !(tau < 1.0) {
+        if !(self.duration > 0.0 && tau < 1.0) {
             return target;
         }
         let tau = tau.max(0.0);
@@ -83,20 +83,21 @@ mod tests {
 
     #[test]
     fn blend_starts_at_rest_joins_smoothly_and_has_consistent_derivatives() {
-        let blend = Blend { from: Vector::<2>::new(-0.3, 0.4), start: 0.0, duration: 1.0, into: PaperTrajectory };
-        let r0 = blend.at(0.0);
-        assert_eq!((r0.position, r0.velocity, r0.acceleration), (blend.from, Vector::<2>::zeros(), Vector::<2>::zeros()));
+        let ramp = Ramp { from: Vector::<2>::new(-0.3, 0.4), start: 0.0, duration: 1.0 };
+        let blend = |t: f64| ramp.apply(t, PaperTrajectory.at(t));
+        let r0 = blend(0.0);
+        assert_eq!((r0.position, r0.velocity, r0.acceleration), (ramp.from, Vector::<2>::zeros(), Vector::<2>::zeros()));
         let d = 1e-5;
         for k in 1..40 {
             let t = k as f64 * 0.03;
-            let (a, b, r) = (blend.at(t - d), blend.at(t + d), blend.at(t));
+            let (a, b, r) = (blend(t - d), blend(t + d), blend(t));
             assert!(((b.position - a.position) / (2.0 * d) - r.velocity).abs().max() < 1e-7, "t = {t}");
             assert!(((b.velocity - a.velocity) / (2.0 * d) - r.acceleration).abs().max() < 1e-6, "t = {t}");
         }
         for t in [1.0, 1.5] {
-            assert_eq!(blend.at(t), PaperTrajectory.at(t));
+            assert_eq!(blend(t), PaperTrajectory.at(t));
         }
-        let just_before = blend.at(1.0 - 1e-9);
+        let just_before = blend(1.0 - 1e-9);
         assert!((just_before.acceleration - PaperTrajectory.at(1.0).acceleration).abs().max() < 1e-6);
     }
 }

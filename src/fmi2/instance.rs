@@ -1,12 +1,12 @@
 //! One FMU instance: the generic glue between the C ABI and a [`Model`]. Values are checked
 //! here against the variable table; the model sees only values it accepted.
 
-use super::logger::Logger;
+use super::logger::{Category, Logger};
 use super::state::State;
 use crate::models::description::{Causality, Kind, ValueStore, Variability, Variable};
-use crate::models::{Model, StepRefusal};
+use crate::models::{Exchange, Model, StepRefusal, StepWarning};
 use crate::core::num::Num;
-use fmi_sys::fmi2::{fmi2Status, fmi2Status_fmi2Discard, fmi2Status_fmi2Error, fmi2Status_fmi2OK};
+use fmi_sys::fmi2::{fmi2Status, fmi2Status_fmi2Discard, fmi2Status_fmi2Error, fmi2Status_fmi2OK, fmi2Status_fmi2Warning};
 use std::any::Any;
 
 /// A call that did not succeed: the status to return and what to tell the user.
@@ -53,7 +53,9 @@ pub fn check_value(v: &Variable, value: f64) -> Result<(), String> {
         return refuse(format!(" = {} is not a finite number", Num(value)));
     }
     if value < v.min || value > v.max {
-        return refuse(format!(" = {} lies outside its declared range [{}, {}]", Num(value), Num(v.min), Num(v.max)));
+        // A selector's description lists its codes: the allowed values, with their meaning.
+        let codes = if v.kind == Kind::Integer { format!(" ({})", v.description) } else { String::new() };
+        return refuse(format!(" = {} lies outside its declared range [{}, {}]{codes}", Num(value), Num(v.min), Num(v.max)));
     }
     if !v.items.is_empty() && !v.items.contains(&(value as i32)) {
         return refuse(format!(" = {} is not one of its enumeration values {:?}", Num(value), v.items));
@@ -71,6 +73,8 @@ pub struct Simulation<M: Model> {
     pub stop_time: Option<f64>,
     /// Outputs are recomputed on the next get after an input, parameter or step changed them.
     pub outputs_stale: bool,
+    /// The master's sets and reads since the last step.
+    pub exchange: Exchange,
 }
 
 impl<M: Model> Simulation<M> {
@@ -78,7 +82,7 @@ impl<M: Model> Simulation<M> {
         let store = M::Store::default();
         // The XML's start values are a valid model: tests/fmi_conformance.rs instantiates each.
         let model = M::initial(&store, 0.0).expect("the start values of the model description are valid");
-        Simulation { state: State::Instantiated, model, store, time: 0.0, stop_time: None, outputs_stale: true }
+        Simulation { state: State::Instantiated, model, store, time: 0.0, stop_time: None, outputs_stale: true, exchange: Exchange::default() }
     }
 }
 
@@ -149,7 +153,7 @@ impl<M: Model> Instance<M> {
     fn refresh_outputs(&mut self) -> Result<(), Failure> {
         let sim = &mut self.sim;
         if sim.outputs_stale {
-            sim.model.update_outputs(&mut sim.store, sim.time);
+            sim.model.update_outputs(&mut sim.store, sim.time, &sim.exchange);
             sim.outputs_stale = false;
         }
         Self::outputs_finite(&sim.store).inspect_err(|_| sim.outputs_stale = true)
@@ -159,7 +163,9 @@ impl<M: Model> Instance<M> {
         self.refresh_outputs()?;
         // On a refused reference the values already written are undefined, as the standard allows.
         for (o, &r) in out.iter_mut().zip(vr) {
-            *o = read(&self.sim.store, Self::lookup_kind(r, access)?.slot);
+            let v = Self::lookup_kind(r, access)?;
+            *o = read(&self.sim.store, v.slot);
+            self.sim.exchange.outputs_read |= v.causality == Causality::Output;
         }
         OK
     }
@@ -170,11 +176,14 @@ impl<M: Model> Instance<M> {
         let sim = &mut self.sim;
         let model = M::initial(&sim.store, sim.time).map_err(|why| Failure::error(format!("rejected: {why}")))?;
         let mut store = sim.store.clone();
-        model.update_outputs(&mut store, sim.time);
+        // What the master exchanged while initialising is not an exchange at a communication point.
+        let exchange = Exchange::default();
+        model.update_outputs(&mut store, sim.time, &exchange);
         Self::outputs_finite(&store)?;
         sim.model = model;
         sim.store = store;
         sim.outputs_stale = false;
+        sim.exchange = exchange;
         Ok(())
     }
 
@@ -243,14 +252,17 @@ impl<M: Model> Instance<M> {
         }
         let sim = &mut self.sim;
         let mut old = [None; IN_PLACE];
+        let exchange_before = sim.exchange;
         for (i, &value) in values.iter().enumerate().take(vr.len()) {
-            old[i] = Some(read(&sim.store, slots[i]));
+            let previous = read(&sim.store, slots[i]);
+            old[i] = Some(previous);
+            sim.exchange.record_input(as_f64(previous) != as_f64(value));
             write(&mut sim.store, slots[i], value);
         }
         if !feeds_through {
             return Some(OK);
         }
-        sim.model.update_outputs(&mut sim.store, sim.time);
+        sim.model.update_outputs(&mut sim.store, sim.time, &sim.exchange);
         sim.outputs_stale = false;
         if let Err(failure) = Self::outputs_finite(&sim.store) {
             // Undo in reverse, so that a reference listed twice gets its first old value back.
@@ -258,6 +270,7 @@ impl<M: Model> Instance<M> {
                 write(&mut sim.store, slots[i], old[i].expect("saved above"));
             }
             sim.outputs_stale = true;
+            sim.exchange = exchange_before;
             return Some(Err(failure));
         }
         Some(OK)
@@ -280,10 +293,14 @@ impl<M: Model> Instance<M> {
             }
         }
         let mut tentative = self.sim.store.clone();
+        let mut exchange = self.sim.exchange;
         let (mut retune, mut feeds_through) = (false, false);
         for (&r, &value) in vr.iter().zip(values) {
             let v = Self::lookup_kind(r, access)?;
             self.check_settable(v, as_f64(value))?;
+            if v.causality == Causality::Input {
+                exchange.record_input(as_f64(read(&tentative, v.slot)) != as_f64(value));
+            }
             write(&mut tentative, v.slot, value);
             retune |= v.causality == Causality::Parameter;
             feeds_through |= v.feeds_through;
@@ -309,10 +326,11 @@ impl<M: Model> Instance<M> {
         // inf. Outputs that no set value reaches directly wait for the next get.
         let computed = (retune || feeds_through) && matches!(sim.state, State::InitializationMode | State::StepComplete);
         if computed {
-            model.as_ref().unwrap_or(&sim.model).update_outputs(&mut tentative, sim.time);
+            model.as_ref().unwrap_or(&sim.model).update_outputs(&mut tentative, sim.time, &exchange);
             Self::outputs_finite(&tentative)?;
         }
         sim.store = tentative;
+        sim.exchange = exchange;
         if let Some(model) = model {
             sim.model = model;
         }
@@ -428,16 +446,23 @@ impl<M: Model> Slave for Instance<M> {
         // The model steps with its outputs at t current: the controller holds the very torque
         // the master read (or would have read) at this point.
         if sim.outputs_stale {
-            sim.model.update_outputs(&mut sim.store, sim.time);
+            sim.model.update_outputs(&mut sim.store, sim.time, &sim.exchange);
             sim.outputs_stale = false;
         }
-        sim.model.do_step(&sim.store, t, h).map_err(|refusal| match refusal {
+        let warning = sim.model.do_step(&sim.store, t, h, &sim.exchange).map_err(|refusal| match refusal {
             StepRefusal::Discard(why) => Failure::discard(why),
             StepRefusal::Error(why) => Failure::error(why),
         })?;
         sim.time = t + h;
         sim.outputs_stale = true;
-        OK
+        sim.exchange = Exchange::default();
+        match warning {
+            None => OK,
+            Some(StepWarning(why)) => {
+                self.logger.log(fmi2Status_fmi2Warning, Category::StatusWarning, &format!("fmi2DoStep: {why}"));
+                Ok(fmi2Status_fmi2Warning)
+            }
+        }
     }
 
     fn snapshot(&self) -> Box<dyn Any + Send> {

@@ -6,6 +6,7 @@
 //! guid       u16 length + UTF-8 bytes: the model the state belongs to
 //! length     u32       bytes of the payload that follows
 //! payload    state u16 · time f64 · stop flag u8 + stop time f64 · outputs-stale u8 ·
+//!            exchange u8 (bits: inputs set, outputs read, input changed after read) ·
 //!            reals (u32 count + f64s) · integers (u32 count + i32s) · booleans (u32 count + u8s) ·
 //!            dynamic state (u32 byte count + the model's own little-endian layout)
 //! checksum   u32       CRC-32 of every byte before it
@@ -17,10 +18,10 @@ use crate::core::num::Num;
 use crate::models::description::{Causality, Kind};
 use crate::models::codec::{StateReader as Reader, StateWriter};
 use crate::models::description::ValueStore;
-use crate::models::Model;
+use crate::models::{Exchange, Model};
 
 const MAGIC: &[u8; 8] = b"FTCFMUS\0";
-pub const FORMAT_VERSION: u16 = 1;
+pub const FORMAT_VERSION: u16 = 2;
 
 pub fn encode<M: Model>(sim: &Simulation<M>) -> Vec<u8> {
     let mut payload = Vec::new();
@@ -29,6 +30,8 @@ pub fn encode<M: Model>(sim: &Simulation<M>) -> Vec<u8> {
     payload.push(sim.stop_time.is_some() as u8);
     payload.extend(sim.stop_time.unwrap_or(0.0).to_le_bytes());
     payload.push(sim.outputs_stale as u8);
+    let e = &sim.exchange;
+    payload.push(e.inputs_set as u8 | (e.outputs_read as u8) << 1 | (e.input_changed_after_read as u8) << 2);
     let store = &sim.store;
     payload.extend((store.real().len() as u32).to_le_bytes());
     store.real().iter().for_each(|x| payload.extend(x.to_le_bytes()));
@@ -99,6 +102,11 @@ pub fn decode<M: Model>(bytes: &[u8]) -> Result<Simulation<M>, String> {
     let has_stop = r.u8("the stop flag")? != 0;
     let stop = r.f64("the stop time")?;
     let outputs_stale = r.u8("the output flag")? != 0;
+    let bits = r.u8("the exchange flags")?;
+    if bits > 7 {
+        return Err(format!("the serialized FMU state has unknown exchange flags {bits}"));
+    }
+    let exchange = Exchange { inputs_set: bits & 1 != 0, outputs_read: bits & 2 != 0, input_changed_after_read: bits & 4 != 0 };
     let mut store = M::Store::default();
     count(&mut r, store.real().len(), "Real values")?;
     for x in store.real_mut() {
@@ -149,12 +157,12 @@ pub fn decode<M: Model>(bytes: &[u8]) -> Result<Simulation<M>, String> {
     }
     // The outputs these values lead to must be finite, as for a set of them.
     let mut outputs = store.clone();
-    model.update_outputs(&mut outputs, time);
+    model.update_outputs(&mut outputs, time, &exchange);
     if let Some(v) = M::DESCRIPTION.computed_reals.iter().find_map(|&slot| {
         let x = outputs.real()[slot];
         (!x.is_finite()).then(|| M::DESCRIPTION.variables.iter().find(|v| v.kind == Kind::Real && v.slot == slot))
     }).flatten() {
         return Err(format!("the serialized FMU state is rejected: with its values the output {} would be {}", v.name, Num(outputs.real()[v.slot])));
     }
-    Ok(Simulation { state, store, model, time, stop_time: has_stop.then_some(stop), outputs_stale })
+    Ok(Simulation { state, store, model, time, stop_time: has_stop.then_some(stop), outputs_stale, exchange })
 }

@@ -13,6 +13,12 @@ impl StateWriter {
     pub fn u128(&mut self, x: u128) {
         self.0.extend(x.to_le_bytes());
     }
+    pub fn u64(&mut self, x: u64) {
+        self.0.extend(x.to_le_bytes());
+    }
+    pub fn u8(&mut self, x: u8) {
+        self.0.push(x);
+    }
 }
 
 /// Reads bytes front to back; every read names what was missing.
@@ -51,6 +57,17 @@ impl<'a> StateReader<'a> {
             return Err(format!("the serialized FMU state holds a non-finite {what}"));
         }
         Ok(x)
+    }
+    pub fn u64(&mut self, what: &str) -> Result<u64, String> {
+        Ok(u64::from_le_bytes(self.take(8, what)?.try_into().unwrap()))
+    }
+    /// `n` finite f64s.
+    pub fn finite_array<const N: usize>(&mut self, what: &str) -> Result<[f64; N], String> {
+        let mut values = [0.0; N];
+        for x in values.iter_mut() {
+            *x = self.finite(what)?;
+        }
+        Ok(values)
     }
     pub fn u128(&mut self, what: &str) -> Result<u128, String> {
         Ok(u128::from_le_bytes(self.take(16, what)?.try_into().unwrap()))

@@ -1,15 +1,22 @@
 //! The ArmController FMU: the ESO (eq. 5) and the three control laws (eq. 16, Appendix A) on the
-//! controller's own nominal model of the 2-DOF arm, with the tuning beyond the paper: bandwidth
-//! forms of the gains, a low-pass on the proposed law's innovation term, torque limits and a
-//! smooth start of the built-in reference.
+//! controller's own nominal model of the 2-DOF arm, as a sampled controller with its own period
+//! (`sample_period`), whatever the host's communication step. Beyond the paper: bandwidth forms
+//! of the gains, a low-pass on the proposed law's innovation term, torque limits, a smooth start
+//! of the reference, and compensation of a one-sample input delay (`input_delay`).
+//!
+//! Ticks fall at t0 + k·sample_period (t0: where initialisation ended). At a communication point
+//! that is a tick, `tau` is the law on the q set there (direct feedthrough); between ticks the
+//! command of the last tick is held. A step runs the ticks in [t, t + h): one forward-Euler step
+//! of the observer each, with q and the torque the plant receives (`tau` at t) held.
 
 use super::codec::{StateReader, StateWriter};
-use super::{pair, torque_limit, two_link_arm, Model, StepRefusal};
+use super::{pair, torque_limit, two_link_arm, Exchange, Model, StepRefusal, StepWarning};
 use crate::core::arm2::TwoLinkArm;
 use crate::core::control::{Command, ControlLaw, Controller, LowPass, TrackingGains};
 use crate::core::eso::{EsoGains, EsoState};
-use crate::core::trajectory::{Blend, PaperTrajectory, Reference, Trajectory};
 use crate::core::num::Num;
+use crate::core::sampled::SampleClock;
+use crate::core::trajectory::{PaperTrajectory, Ramp, Reference, Trajectory};
 use crate::core::Vector;
 use crate::models::description::*;
 use std::cell::Cell;
@@ -24,27 +31,56 @@ const PAPER: i32 = 1;
 const BANDWIDTH: i32 = 2;
 const EXTERNAL: i32 = 2;
 
-/// Where the tracked reference comes from.
+/// The most ticks one fmi2DoStep takes (1000 s at the default 1 ms): a longer step is discarded,
+/// naming the limit, rather than keeping the host waiting.
+pub const MAX_TICKS_PER_CALL: u64 = 1_000_000;
+
+/// Warnings given once per instance (bits of `Dynamic::warned`).
+const WARNED_OFF_GRID: u8 = 1;
+const WARNED_JACOBI: u8 = 2;
+const WARNED_DELAY_STEP: u8 = 4;
+
+/// What the parameters make of the controller.
+#[derive(Debug, Clone, PartialEq)]
+struct Config {
+    core: Controller<2, TwoLinkArm>,
+    external_reference: bool,
+    ramp_time: f64,
+    sample_period: f64,
+    /// The q received at a tick is the one of the tick before (input_delay = 1).
+    delayed_input: bool,
+}
+
+/// Everything that evolves, and what the FMU state saves.
 #[derive(Debug, Clone, Copy, PartialEq)]
-enum Source {
-    Paper(Blend<2, PaperTrajectory>),
-    External,
+struct Dynamic {
+    clock: SampleClock,
+    eso: EsoState<2>,
+    low_pass: LowPass<2>,
+    /// Where the reference ramp starts: the q of the first tick.
+    ramp_from: Vector<2>,
+    /// The command held between ticks; with input_delay = 1, also the torque the plant applies
+    /// over the current sample (it was published at its start).
+    held: Vector<2>,
+    warned: u8,
+}
+
+impl Dynamic {
+    fn started(&self) -> bool {
+        self.clock.ticks > 0
+    }
 }
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct ArmController {
-    core: Controller<2, TwoLinkArm>,
-    source: Source,
-    /// The largest step the forward-Euler observer takes stably with these gains.
-    step_limit: f64,
-    eso: EsoState<2>,
-    low_pass: LowPass<2>,
+    config: Config,
+    dynamic: Dynamic,
     /// The command behind the current outputs, keyed by the measurement it was made for, so
     /// that the step after a read does not evaluate the model a second time.
     last: Cell<Option<(Vector<2>, Command<2>)>>,
 }
 
-fn configure(store: &Store) -> Result<(Controller<2, TwoLinkArm>, f64), String> {
+fn configure(store: &Store) -> Result<Config, String> {
     let r = &store.real;
     let arm = two_link_arm(r, [real::M1, real::M2, real::L1, real::L2, real::R1, real::R2, real::I1, real::I2, real::G])?;
     // The step limit of a triple pole at −ω is exactly 2/ω; the closed form for the cubic's
@@ -57,64 +93,137 @@ fn configure(store: &Store) -> Result<(Controller<2, TwoLinkArm>, f64), String> 
         BANDWIDTH => (EsoGains::bandwidth(r[real::OMEGA_O])?, 2.0 / r[real::OMEGA_O]),
         other => return Err(format!("observer_form = {other} is not paper (1) or bandwidth (2)")),
     };
+    let sample_period = r[real::SAMPLE_PERIOD];
+    if !(sample_period > 0.0 && sample_period < step_limit) {
+        return Err(format!(
+            "sample_period = {} s is not below the forward-Euler stability limit {} s of the observer \
+             (a1 = {}, a2 = {}, a3 = {}): the observer would diverge; lower sample_period, or the observer's \
+             bandwidth (with observer_form = bandwidth, omega_o must stay below 2/sample_period = {} rad/s)",
+            Num(sample_period), Num(step_limit), Num(observer.a1), Num(observer.a2), Num(observer.a3), Num(2.0 / sample_period)
+        ));
+    }
     let tracking = match store.integer[integer::GAIN_FORM] {
         PAPER => TrackingGains::new(r[real::KP], r[real::KV])?,
         BANDWIDTH => TrackingGains::bandwidth(r[real::OMEGA_C])?,
         other => return Err(format!("gain_form = {other} is not paper (1) or bandwidth (2)")),
     };
-    if !matches!(store.integer[integer::REFERENCE], PAPER | EXTERNAL) {
-        return Err(format!("reference = {} is not paper (1) or external (2)", store.integer[integer::REFERENCE]));
-    }
+    let external_reference = match store.integer[integer::REFERENCE] {
+        PAPER => false,
+        EXTERNAL => true,
+        other => return Err(format!("reference = {other} is not paper (1) or external (2)")),
+    };
     let law = match store.integer[integer::LAW] {
         1 => ControlLaw::Ctc,
         2 => ControlLaw::CtcEso,
         3 => ControlLaw::Proposed,
         other => return Err(format!("law = {other} is not CTC (1), CTC_ESO (2) or Proposed (3)")),
     };
+    let delayed_input = match store.integer[integer::INPUT_DELAY] {
+        0 => false,
+        1 => true,
+        other => return Err(format!("input_delay = {other} is not 0 or 1 (samples)")),
+    };
     let torque_limit = torque_limit(store.boolean[boolean::SATURATE], pair(r, real::TAU_MAX), "tau_max")?;
-    let controller = Controller { arm, law, tracking, observer, filter_time_constant: r[real::TAU_F], torque_limit };
-    Ok((controller, step_limit))
+    let core = Controller { arm, law, tracking, observer, filter_time_constant: r[real::TAU_F], torque_limit };
+    Ok(Config { core, external_reference, ramp_time: r[real::RAMP_TIME], sample_period, delayed_input })
 }
 
 impl ArmController {
-    fn reference(&self, store: &Store, time: f64) -> Reference<2> {
-        match &self.source {
-            Source::Paper(blend) if blend.duration > 0.0 => blend.at(time),
-            Source::Paper(_) => PaperTrajectory.at(time),
-            Source::External => Reference {
+    fn from_parts(store: &Store, dynamic: Dynamic) -> Result<Self, String> {
+        Ok(ArmController { config: configure(store)?, dynamic, last: Cell::new(None) })
+    }
+
+    fn started(&self) -> bool {
+        self.dynamic.started()
+    }
+
+    /// The observer state to use with the measurement q: until the first tick, x̂1 follows the
+    /// q set last, so that the a2 (q − x̂1) term is zero at the start wherever the plant starts.
+    fn observer_at(d: &Dynamic, q: &Vector<2>) -> EsoState<2> {
+        let eso = d.eso;
+        if d.started() {
+            eso
+        } else {
+            EsoState { position: *q, ..eso }
+        }
+    }
+
+    /// The tracked reference at t: the paper's trajectory or the external inputs, blended over
+    /// ramp_time from the q of the first tick (until then, the q set last).
+    fn reference(&self, d: &Dynamic, store: &Store, q: &Vector<2>, t: f64) -> Reference<2> {
+        let target = if self.config.external_reference {
+            Reference {
                 position: pair(&store.real, real::Q_REF),
                 velocity: pair(&store.real, real::QDOT_REF),
                 acceleration: pair(&store.real, real::QDDOT_REF),
-            },
-        }
-    }
-
-    /// `origin`: the measured q and the time when initialisation ended (the blend's start).
-    fn from_parts(store: &Store, eso: EsoState<2>, low_pass: LowPass<2>, origin: (Vector<2>, f64)) -> Result<Self, String> {
-        let (core, step_limit) = configure(store)?;
-        let source = if store.integer[integer::REFERENCE] == PAPER {
-            Source::Paper(Blend { from: origin.0, start: origin.1, duration: store.real[real::RAMP_TIME], into: PaperTrajectory })
+            }
         } else {
-            Source::External
+            PaperTrajectory.at(t)
         };
-        Ok(ArmController { core, source, step_limit, eso, low_pass, last: Cell::new(None) })
+        let from = if d.started() { d.ramp_from } else { *q };
+        Ramp { from, start: d.clock.start, duration: self.config.ramp_time }.apply(t, target)
     }
 
-    fn origin(&self) -> (Vector<2>, f64) {
-        match &self.source {
-            Source::Paper(blend) => (blend.from, blend.start),
-            Source::External => (Vector::<2>::zeros(), 0.0),
-        }
+    /// With input_delay = 1, at a tick t: the measurement y is q one sample ago. The observer
+    /// advances over that sample fed y and the torque the plant applied; the measurement now is
+    /// predicted as x̂1 + ν with the innovation ν = y − x̂1 of the sample; the law acts on that
+    /// prediction, with the compensator term a2 ν, against the reference at t + sample_period,
+    /// when the plant will receive the torque. Returns the advanced observer and the command.
+    fn predicted(&self, d: &Dynamic, store: &Store, y: &Vector<2>, t: f64) -> Option<(EsoState<2>, Command<2>)> {
+        let (core, period) = (&self.config.core, self.config.sample_period);
+        let eso = Self::observer_at(d, y);
+        let applied = core.applied(&eso, y, &d.held, &d.low_pass)?;
+        let advanced = core.observe(&eso, y, &applied, period);
+        let predicted = advanced.position + (y - eso.position);
+        let command = core.command(&advanced, &predicted, &self.reference(d, store, y, t + period), &d.low_pass)?;
+        Some((advanced, command))
     }
 
-    /// The command to step with: the one behind the outputs the master read (the torque it
-    /// applied), or, after a restored state, the same rebuilt from that torque.
-    fn applied_command(&self, store: &Store) -> Option<Command<2>> {
+    /// The command to step with at a tick on this communication point: the one behind the
+    /// outputs the master read, or, after a restored state, the same rebuilt from that torque.
+    fn applied_command(&self, store: &Store, eso: &EsoState<2>) -> Option<Command<2>> {
         let (q, tau) = (pair(&store.real, real::Q), pair(&store.real, real::TAU));
         match self.last.get() {
             Some((x1, command)) if x1 == q && command.torque == tau => Some(command),
-            _ => self.core.applied(&self.eso, &q, &tau, &self.low_pass),
+            _ => self.config.core.applied(eso, &q, &tau, &self.dynamic.low_pass),
         }
+    }
+
+    fn warn_once(&mut self, flag: u8, warnings: &mut Vec<String>, text: impl FnOnce() -> String) {
+        if self.dynamic.warned & flag == 0 {
+            self.dynamic.warned |= flag;
+            warnings.push(text());
+        }
+    }
+
+    fn warnings_for(&mut self, time: f64, h: f64, ticks: u64, exchange: &Exchange) -> Option<StepWarning> {
+        let clock = self.dynamic.clock;
+        let period = self.config.sample_period;
+        let mut warnings = Vec::new();
+        if !clock.due_at(time) || ticks == 0 || !clock.after(ticks).due_at(time + h) {
+            self.warn_once(WARNED_OFF_GRID, &mut warnings, || format!(
+                "the step from t = {} to {} does not run from tick to tick of sample_period = {} s: between ticks \
+                 the controller holds the command of the last tick (zero-order hold), and the plant receives it only \
+                 at the next communication point; communicate at multiples of sample_period to avoid the lag",
+                Num(time), Num(time + h), Num(period)
+            ));
+        }
+        if exchange.input_changed_after_read && !self.config.delayed_input {
+            self.warn_once(WARNED_JACOBI, &mut warnings, || format!(
+                "q changed after tau was read at t = {}: this master hands over inputs after stepping (Jacobi), so the \
+                 torque the plant receives was computed from the previous q and the observer is fed a torque other than \
+                 the one applied; set input_delay = 1 to compensate",
+                Num(time)
+            ));
+        }
+        if self.config.delayed_input && ticks != 1 {
+            self.warn_once(WARNED_DELAY_STEP, &mut warnings, || format!(
+                "input_delay = 1 compensates a delay of one sample and assumes a communication step of sample_period = {} s; \
+                 this step of {} s takes {ticks} ticks",
+                Num(period), Num(h)
+            ));
+        }
+        (!warnings.is_empty()).then(|| StepWarning(warnings.join("; ")))
     }
 }
 
@@ -127,28 +236,50 @@ impl Model for ArmController {
     }
 
     fn initial(store: &Store, time: f64) -> Result<Self, String> {
-        // x̂1(0) = q(0), x̂2(0) = 0, ζ̂(0) = 0, with q(0) the measurement when initialisation ends.
+        // x̂2(0) = 0, ζ̂(0) = 0; x̂1 follows q until the first tick (observer_at).
         let q = pair(&store.real, real::Q);
-        Self::from_parts(store, EsoState::start(&q), LowPass::start(), (q, time))
+        let dynamic = Dynamic {
+            clock: SampleClock::new(time, store.real[real::SAMPLE_PERIOD]),
+            eso: EsoState::start(&q),
+            low_pass: LowPass::start(),
+            ramp_from: q,
+            held: Vector::<2>::zeros(),
+            warned: 0,
+        };
+        Self::from_parts(store, dynamic)
     }
 
     fn retune(&mut self, store: &Store) -> Result<(), String> {
-        *self = Self::from_parts(store, self.eso, self.low_pass, self.origin())?;
+        self.config = configure(store)?;
+        self.last.set(None);
         Ok(())
     }
 
-    fn update_outputs(&self, store: &mut Store, time: f64) {
+    fn update_outputs(&self, store: &mut Store, time: f64, exchange: &Exchange) {
         let q = pair(&store.real, real::Q);
-        let reference = self.reference(store, time);
-        let command = self.core.command(&self.eso, &q, &reference, &self.low_pass);
-        // M(x1) is positive definite for every checked model; NaN would be refused by the layer.
-        let tau = command.map_or_else(|| Vector::<2>::repeat(f64::NAN), |c| c.torque);
-        self.last.set(command.map(|c| (q, c)));
+        let config = &self.config;
+        let d = &self.dynamic;
+        let reference = self.reference(d, store, &q, time);
+        let eso = Self::observer_at(d, &q);
+        // The reference at a tick is taken at the master's time, which is the tick's up to rounding.
+        let command = if !d.clock.due_at(time) {
+            None
+        } else if config.delayed_input {
+            // A Jacobi master reads right after the step, before handing over the new q: it gets
+            // the command that step published. A new q (or the first sample) is predicted from.
+            (exchange.inputs_set || !d.started()).then(|| self.predicted(d, store, &q, time).map(|p| p.1)).flatten()
+        } else {
+            config.core.command(&eso, &q, &reference, &self.dynamic.low_pass)
+        };
+        // Between ticks (and for a Jacobi read with input_delay = 1) the held command; M(x1) is
+        // positive definite for every checked model, so a law always gives one at a tick.
+        let tau = command.map_or(d.held, |c| c.torque);
+        self.last.set(command.filter(|_| !config.delayed_input).map(|c| (q, c)));
         let outputs = [
             (real::TAU, tau),
-            (real::Q_HAT, self.eso.position),
-            (real::QDOT_HAT, self.eso.velocity),
-            (real::ZETA_HAT, self.eso.unknown_input),
+            (real::Q_HAT, eso.position),
+            (real::QDOT_HAT, eso.velocity),
+            (real::ZETA_HAT, eso.unknown_input),
             (real::Q_DES, reference.position),
             (real::E, q - reference.position),
         ];
@@ -156,62 +287,109 @@ impl Model for ArmController {
             store.real[slots[0]] = value[0];
             store.real[slots[1]] = value[1];
         }
-        let o = &self.core.observer;
+        let o = &config.core.observer;
         for (slot, value) in real::ESO_GAIN.into_iter().zip([o.a1, o.a2, o.a3]) {
             store.real[slot] = value;
         }
-        store.real[real::KP_USED] = self.core.tracking.kp;
-        store.real[real::KV_USED] = self.core.tracking.kv;
+        store.real[real::KP_USED] = config.core.tracking.kp;
+        store.real[real::KV_USED] = config.core.tracking.kv;
     }
 
-    fn do_step(&mut self, store: &Store, time: f64, h: f64) -> Result<(), StepRefusal> {
-        if h > self.step_limit {
-            let o = &self.core.observer;
+    fn do_step(&mut self, store: &Store, time: f64, h: f64, exchange: &Exchange) -> Result<Option<StepWarning>, StepRefusal> {
+        let clock = self.dynamic.clock;
+        let period = self.config.sample_period;
+        let ticks = clock.ticks_in(time, h);
+        if ticks > MAX_TICKS_PER_CALL {
             return Err(StepRefusal::Discard(format!(
-                "step size {} s exceeds the forward-Euler stability limit {} s of the observer \
-                 (a1 = {}, a2 = {}, a3 = {}); take smaller steps, or lower the observer's bandwidth \
-                 (with observer_form = bandwidth, omega_o must stay below 2/h = {} rad/s)",
-                Num(h), Num(self.step_limit), Num(o.a1), Num(o.a2), Num(o.a3), Num(2.0 / h)
+                "step size {} s spans {ticks} ticks of sample_period = {} s, more than the {MAX_TICKS_PER_CALL} this FMU \
+                 takes in one call; take steps of at most {} s",
+                Num(h), Num(period), Num(MAX_TICKS_PER_CALL as f64 * period)
             )));
         }
         let q = pair(&store.real, real::Q);
-        // The torque held over this step is the one the outputs hold at this point (eq. 16).
-        let command = self.applied_command(store);
-        match command.map(|c| (c, self.core.observe(&self.eso, &q, &c, h))) {
-            Some((command, next)) if next.is_finite() && command.torque.iter().all(|x| x.is_finite()) => {
-                self.eso = next;
-                self.low_pass = self.low_pass.advance(&command, h, self.core.filter_time_constant);
-                self.last.set(None);
-                Ok(())
-            }
-            _ => Err(StepRefusal::Error(format!(
-                "the observer state would become non-finite at t = {}; it stays at t = {}",
-                Num(time + h), Num(time)
-            ))),
+        // The torque the plant receives over this step: the output at `time`, as the master read it.
+        let received = pair(&store.real, real::TAU);
+        let ends_between_ticks = !clock.after(ticks).due_at(time + h);
+        let on_tick = clock.due_at(time);
+        let core = &self.config.core;
+        let mut next = self.dynamic;
+        if !self.started() && ticks > 0 {
+            // The first sample: the observer and the reference ramp start from the q of the first tick.
+            next.eso.position = q;
+            next.ramp_from = q;
         }
+        for k in 0..ticks {
+            let tick_time = clock.instant(clock.ticks + k);
+            if k == 0 && on_tick && self.config.delayed_input {
+                let (advanced, command) = self.predicted(&next, store, &q, time).ok_or_else(|| non_finite(time, h))?;
+                next.eso = advanced;
+                next.low_pass = next.low_pass.advance(&command, period, core.filter_time_constant);
+                next.held = command.torque;
+            } else if k == 0 && on_tick {
+                // The tick of this communication point (eq. 16): the torque the master read.
+                let command = self.applied_command(store, &next.eso).ok_or_else(|| non_finite(time, h))?;
+                next.eso = core.observe(&next.eso, &q, &command, period);
+                next.low_pass = next.low_pass.advance(&command, period, core.filter_time_constant);
+                next.held = command.torque;
+            } else {
+                // A tick inside the step: q and the torque the plant receives are held. Where the
+                // step ends between ticks, the last tick's command is what the outputs hold.
+                if k + 1 == ticks && ends_between_ticks {
+                    let reference = self.reference(&next, store, &q, tick_time);
+                    next.held = core.command(&next.eso, &q, &reference, &next.low_pass).ok_or_else(|| non_finite(time, h))?.torque;
+                }
+                let command = core.applied(&next.eso, &q, &received, &next.low_pass).ok_or_else(|| non_finite(time, h))?;
+                next.eso = core.observe(&next.eso, &q, &command, period);
+                next.low_pass = next.low_pass.advance(&command, period, core.filter_time_constant);
+            }
+            next.clock.ticks += 1;
+        }
+        if !(next.eso.is_finite() && next.held.iter().all(|x| x.is_finite())) {
+            return Err(non_finite(time, h));
+        }
+        let warning = self.warnings_for(time, h, ticks, exchange);
+        next.warned = self.dynamic.warned;
+        self.dynamic = next;
+        self.last.set(None);
+        Ok(warning)
     }
 
     fn save_state(&self, out: &mut StateWriter) {
-        let (e, l) = (&self.eso, &self.low_pass);
-        let (from, start) = self.origin();
+        let d = &self.dynamic;
+        let (e, l) = (&d.eso, &d.low_pass);
         out.f64s(&[e.position[0], e.position[1], e.velocity[0], e.velocity[1], e.unknown_input[0], e.unknown_input[1]]);
-        out.f64s(&[l.previous[0], l.previous[1], l.alpha, from[0], from[1], start]);
+        out.f64s(&[l.previous[0], l.previous[1], l.alpha, d.ramp_from[0], d.ramp_from[1], d.clock.start]);
+        out.f64s(&[d.held[0], d.held[1]]);
+        out.u64(d.clock.ticks);
+        out.u8(d.warned);
     }
 
     fn restore_state(store: &Store, input: &mut StateReader) -> Result<Self, String> {
-        let mut v = [0.0; 12];
-        for x in v.iter_mut() {
-            *x = input.finite("controller state")?;
-        }
-        let eso = EsoState {
-            position: Vector::<2>::new(v[0], v[1]),
-            velocity: Vector::<2>::new(v[2], v[3]),
-            unknown_input: Vector::<2>::new(v[4], v[5]),
-        };
+        let v: [f64; 14] = input.finite_array("controller state")?;
+        let ticks = input.u64("the tick count")?;
+        let warned = input.u8("the warnings given")?;
         if !(0.0..=1.0).contains(&v[8]) {
             return Err(format!("the low-pass factor {} lies outside [0, 1]", Num(v[8])));
         }
-        let low_pass = LowPass { previous: Vector::<2>::new(v[6], v[7]), alpha: v[8] };
-        Self::from_parts(store, eso, low_pass, (Vector::<2>::new(v[9], v[10]), v[11]))
+        if ticks > 1 << 53 || warned > (WARNED_OFF_GRID | WARNED_JACOBI | WARNED_DELAY_STEP) {
+            return Err(format!("the tick count {ticks} or the warning flags {warned} are impossible"));
+        }
+        let dynamic = Dynamic {
+            clock: SampleClock { start: v[11], period: store.real[real::SAMPLE_PERIOD], ticks },
+            eso: EsoState {
+                position: Vector::<2>::new(v[0], v[1]),
+                velocity: Vector::<2>::new(v[2], v[3]),
+                unknown_input: Vector::<2>::new(v[4], v[5]),
+            },
+            low_pass: LowPass { previous: Vector::<2>::new(v[6], v[7]), alpha: v[8] },
+            ramp_from: Vector::<2>::new(v[9], v[10]),
+            held: Vector::<2>::new(v[12], v[13]),
+            warned,
+        };
+        Self::from_parts(store, dynamic)
     }
+}
+
+fn non_finite(time: f64, h: f64) -> StepRefusal {
+    StepRefusal::Error(format!("the observer state would become non-finite before t = {}; it stays at t = {}", Num(time + h), Num(time)))
 }

@@ -2,7 +2,7 @@
 //! of them in the arm loop's call pattern measures its own overhead (bench/closed_loop.py).
 
 use super::codec::{StateReader, StateWriter};
-use super::{Model, StepRefusal};
+use super::{Exchange, Model, StepRefusal, StepWarning};
 use crate::models::description::*;
 
 pub mod variables {
@@ -27,13 +27,13 @@ impl Model for PassThrough {
     fn retune(&mut self, _: &Store) -> Result<(), String> {
         Ok(())
     }
-    fn update_outputs(&self, store: &mut Store, _: f64) {
+    fn update_outputs(&self, store: &mut Store, _: f64, _: &Exchange) {
         for (k, &slot) in real::Y.iter().enumerate() {
             store.real[slot] = store.real[real::U[k % 2]];
         }
     }
-    fn do_step(&mut self, _: &Store, _: f64, _: f64) -> Result<(), StepRefusal> {
-        Ok(())
+    fn do_step(&mut self, _: &Store, _: f64, _: f64, _: &Exchange) -> Result<Option<StepWarning>, StepRefusal> {
+        Ok(None)
     }
     fn save_state(&self, _: &mut StateWriter) {}
     fn restore_state(_: &Store, _: &mut StateReader) -> Result<Self, String> {

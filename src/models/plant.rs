@@ -2,7 +2,7 @@
 //! integrated by RK4 substeps between communication points with the torque held.
 
 use super::codec::{StateReader, StateWriter};
-use super::{pair, torque_limit, two_link_arm, Model, StepRefusal};
+use super::{pair, torque_limit, two_link_arm, Exchange, Model, StepRefusal, StepWarning};
 use crate::core::arm2::TwoLinkArm;
 use crate::core::plant::{ArmState, Plant, PlantError};
 use crate::core::sensor::{clip, NoiseSource, PositionSensor};
@@ -105,7 +105,7 @@ impl Model for ArmPlant {
         Ok(())
     }
 
-    fn update_outputs(&self, store: &mut Store, time: f64) {
+    fn update_outputs(&self, store: &mut Store, time: f64, _: &Exchange) {
         let x = &self.state;
         // M(q) is positive definite for every checked parameter set, so ζ always exists.
         let zeta = self.plant.lumped_input(time, x).unwrap_or_else(Vector::<2>::zeros);
@@ -117,7 +117,7 @@ impl Model for ArmPlant {
         }
     }
 
-    fn do_step(&mut self, store: &Store, time: f64, h: f64) -> Result<(), StepRefusal> {
+    fn do_step(&mut self, store: &Store, time: f64, h: f64, _: &Exchange) -> Result<Option<StepWarning>, StepRefusal> {
         if h > MAX_STEP {
             return Err(StepRefusal::Discard(format!(
                 "step size {} s is longer than the {} s this FMU integrates in one call ({} RK4 substeps of at most {} s); \
@@ -131,7 +131,7 @@ impl Model for ArmPlant {
             Ok(next) => {
                 self.state = next;
                 self.read_sensor();
-                Ok(())
+                Ok(None)
             }
             Err(PlantError::NonFinite { t }) | Err(PlantError::SingularInertia { t }) => Err(StepRefusal::Error(format!(
                 "the arm's state would become non-finite at t = {} under tau = {}; it stays at t = {}",

@@ -12,6 +12,7 @@ use std::ffi::CString;
 use std::sync::{Mutex, Once};
 
 pub const OK: fmi2Status = fmi2Status_fmi2OK;
+pub const WARNING: fmi2Status = fmi2Status_fmi2Warning;
 pub const DISCARD: fmi2Status = fmi2Status_fmi2Discard;
 pub const ERROR: fmi2Status = fmi2Status_fmi2Error;
 pub const FATAL: fmi2Status = fmi2Status_fmi2Fatal;
@@ -211,8 +212,8 @@ impl Crafted {
     pub fn open(bytes: Vec<u8>) -> Crafted {
         let guid_len = u16::from_le_bytes([bytes[10], bytes[11]]) as usize;
         let payload = 12 + guid_len + 4;
-        // state u16, time f64, stop flag u8, stop f64, outputs-stale u8, then the Real count.
-        let real_count_at = payload + 2 + 8 + 1 + 8 + 1;
+        // state u16, time f64, stop flag u8, stop f64, outputs-stale u8, exchange u8, then the Real count.
+        let real_count_at = payload + 2 + 8 + 1 + 8 + 1 + 1;
         let n_reals = u32::from_le_bytes(bytes[real_count_at..real_count_at + 4].try_into().unwrap()) as usize;
         let reals = real_count_at + 4;
         let integers = reals + 8 * n_reals + 4;

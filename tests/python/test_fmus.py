@@ -53,8 +53,12 @@ CONTROLLER = {
     **{f"zeta_hat[{i}]": ("output", "Real", "rad/s2", None) for i in (1, 2)},
     **{f"q_des[{i}]": ("output", "Real", "rad", None) for i in (1, 2)},
     **{f"e[{i}]": ("output", "Real", "rad", None) for i in (1, 2)},
-    "law": ("parameter", "Enumeration", None, "3"),
-    "reference": ("parameter", "Enumeration", None, "1"),
+    "law": ("parameter", "Integer", None, "3"),
+    "reference": ("parameter", "Integer", None, "1"),
+    "observer_form": ("parameter", "Integer", None, "1"),
+    "gain_form": ("parameter", "Integer", None, "1"),
+    "sample_period": ("parameter", "Real", "s", "0.001"),
+    "input_delay": ("parameter", "Integer", None, "0"),
     "gamma1": ("parameter", "Real", None, "8"), "gamma2": ("parameter", "Real", None, "28"),
     "gamma3": ("parameter", "Real", None, "7"), "epsilon": ("parameter", "Real", None, "0.01"),
     "kp": ("parameter", "Real", "1/s2", "500"), "kv": ("parameter", "Real", "1/s", "200"),
@@ -75,7 +79,7 @@ PLANT = {
     **{f"qdot0[{i}]": ("parameter", "Real", "rad/s", "0") for i in (1, 2)},
     "friction": ("parameter", "Boolean", None, "true"),
     "disturbance": ("parameter", "Boolean", None, "true"),
-    "fault": ("parameter", "Enumeration", None, "0"),
+    "fault": ("parameter", "Integer", None, "0"),
     "incipient.Tf[1]": ("parameter", "Real", "s", "15"), "incipient.Tf[2]": ("parameter", "Real", "s", "20"),
     **{f"incipient.rate[{i}]": ("parameter", "Real", "1/s", "8") for i in (1, 2)},
     **{f"abrupt.Tf[{i}]": ("parameter", "Real", "s", "10") for i in (1, 2)},
@@ -92,12 +96,18 @@ def test_interface_is_the_contract(fmu, contract):
         v = variables[name]
         assert (v.causality, v.type, v.unit, v.start) == (causality, type_, unit, start), name
         assert v.description
-    enums = {t.name: {i.name: int(i.value) for i in t.items} for t in read_model_description(str(fmu)).typeDefinitions}
-    if fmu == CONTROLLER_FMU:
-        assert enums[variables["law"].declaredType.name] == {"CTC": 1, "CTC_ESO": 2, "Proposed": 3}
-        assert enums[variables["reference"].declaredType.name] == {"paper": 1, "external": 2}
-    else:
-        assert enums[variables["fault"].declaredType.name] == {"none": 0, "incipient": 1, "abrupt": 2}
+    # Selectors are Integers with their range declared and their codes in the description, so
+    # that every importer (libcosim, FMI.jl, ...) can set them; no Enumeration remains.
+    assert not read_model_description(str(fmu)).typeDefinitions
+    assert all(v.type != "Enumeration" for v in variables.values())
+    codes = {"law": (1, 3, ["1 = CTC", "2 = CTC_ESO", "3 = Proposed"]), "reference": (1, 2, ["1 = paper", "2 = external"]),
+             "observer_form": (1, 2, ["1 = paper", "2 = bandwidth"]), "gain_form": (1, 2, ["1 = paper", "2 = bandwidth"]),
+             "input_delay": (0, 1, ["0 = ", "1 = "])} if fmu == CONTROLLER_FMU else \
+        {"fault": (0, 2, ["0 = none", "1 = incipient", "2 = abrupt"])}
+    for name, (lo, hi, texts) in codes.items():
+        v = variables[name]
+        assert (int(v.min), int(v.max)) == (lo, hi), name
+        assert all(t in v.description for t in texts), (name, v.description)
 
 
 def test_tau_declares_its_direct_feedthrough():
@@ -127,18 +137,31 @@ def test_controller_alone_with_simulate_fmu_tracks_nothing_but_reports_the_refer
 
 def test_tau_is_computed_from_the_q_just_set():
     """Direct feedthrough: after setting q at a communication point, tau is the proposed law
-    (eq. 16) evaluated on that q and the observer state there."""
+    (eq. 16) evaluated on that q and the observer state there. Until the first step, x_hat1
+    follows the q set last (the first-sample rule), so the a2 (q - x_hat1) term is zero."""
     c = Slave(CONTROLLER_FMU, "controller")
     try:
         c.initialise()  # x_hat = (q(0) = 0, 0, 0)
         q = np.array([0.01, -0.02])
         c.fmu.setReal(c.vrs(["q[1]", "q[2]"]), list(q))
         tau = np.array(c.fmu.getReal(c.vrs(["tau[1]", "tau[2]"])))
+        q_hat = np.array(c.fmu.getReal(c.vrs(["q_hat[1]", "q_hat[2]"])))
+        c.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)
+        x_hat = np.array(c.fmu.getReal(c.vrs(["q_hat[1]", "q_hat[2]", "qdot_hat[1]", "qdot_hat[2]", "zeta_hat[1]", "zeta_hat[2]"])))
+        q_next = q + np.array([3e-4, -1e-4])
+        c.fmu.setReal(c.vrs(["q[1]", "q[2]"]), list(q_next))
+        tau_next = np.array(c.fmu.getReal(c.vrs(["tau[1]", "tau[2]"])))
     finally:
         c.free()
-    xd, xd_dot, xd_ddot = arm.desired(0.0)
     a2 = 28 / 0.01 ** 2
-    m = arm.inertia(q)
-    u0 = m @ (xd_ddot - 200 * (0 - xd_dot) - 500 * (q - xd)) + arm.coriolis(q, np.zeros(2)) + arm.gravity(q)
-    expected = u0 - m @ (a2 * (q - 0.0) + 0.0)
-    assert np.allclose(tau, expected, rtol=1e-12, atol=1e-9)
+
+    def law(t, q, q_hat, qdot_hat, zeta_hat):
+        xd, xd_dot, xd_ddot = arm.desired(t)
+        m = arm.inertia(q)
+        u0 = m @ (xd_ddot - 200 * (qdot_hat - xd_dot) - 500 * (q - xd)) + arm.coriolis(q, qdot_hat) + arm.gravity(q)
+        return u0 - m @ (a2 * (q - q_hat) + zeta_hat)
+
+    assert np.array_equal(q_hat, q)
+    assert np.allclose(tau, law(0.0, q, q, np.zeros(2), np.zeros(2)), rtol=1e-12, atol=1e-9)
+    expected = law(1e-3, q_next, x_hat[:2], x_hat[2:4], x_hat[4:])
+    assert np.allclose(tau_next, expected, rtol=1e-12, atol=1e-9)
