@@ -1,5 +1,6 @@
 """The paper's comparison through the two FMUs with fmpy: Table 2, h = 1 ms, 30 s."""
 
+import numpy as np
 import pytest
 
 import ftc_master as master
@@ -27,3 +28,15 @@ def test_ordering_and_the_compensators_gain(rmse, case):
         assert r["CTC"][j] > 10 * r["CTC_ESO"][j], "CTC must be far worse than CTC-ESO"
         assert r["CTC_ESO"][j] > r["Proposed"][j]
         assert 2.2 <= r["CTC_ESO"][j] / r["Proposed"][j] <= 2.9
+
+
+@pytest.mark.parametrize("preset", [None, "balanced"])
+def test_input_delay_compensates_a_one_sample_computation_delay(preset):
+    """closed_loop(delay=1) applies the torque computed at t_k over [t_k+1, t_k+2); with
+    input_delay = 1 the controller predicts over that sample (target: within 1.1x of the loop
+    without delay)."""
+    reference = master.closed_loop(law="Proposed", fault="abrupt", preset=preset).rmse()
+    delayed = master.closed_loop(law="Proposed", fault="abrupt", preset=preset, delay=1,
+                                 controller_values={"input_delay": 1}).rmse()
+    print(f"preset {preset}: delayed/undelayed RMSE {delayed / reference}")
+    assert np.all(delayed <= 1.1 * reference)

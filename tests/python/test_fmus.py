@@ -1,5 +1,6 @@
 """Each FMU on its own, as an importer sees it."""
 
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -165,3 +166,21 @@ def test_tau_is_computed_from_the_q_just_set():
     assert np.allclose(tau, law(0.0, q, q, np.zeros(2), np.zeros(2)), rtol=1e-12, atol=1e-9)
     expected = law(1e-3, q_next, x_hat[:2], x_hat[2:4], x_hat[4:])
     assert np.allclose(tau_next, expected, rtol=1e-12, atol=1e-9)
+
+
+@pytest.mark.parametrize("fmu", [CONTROLLER_FMU, PLANT_FMU], ids=["ArmController", "ArmPlant"])
+def test_fmpy_simulate_with_no_flags_runs_each_fmu(fmu, tmp_path):
+    """As a user would: `fmpy simulate X.fmu`. fmpy steps the 30 s default experiment at its own
+    output interval (32 ms); the controller runs its 1 ms ticks inside each step."""
+    fmpy = Path(sys.executable).parent / "fmpy"
+    plain = subprocess.run([str(fmpy), "simulate", str(fmu)], cwd=tmp_path, capture_output=True, text=True,
+                           env={**os.environ, "MPLBACKEND": "Agg"}, timeout=300)
+    assert plain.returncode == 0, plain.stdout + plain.stderr
+    out = tmp_path / "out.csv"
+    written = subprocess.run([str(fmpy), "simulate", str(fmu), "--output-file", str(out)], cwd=tmp_path,
+                             capture_output=True, text=True, timeout=300)
+    assert written.returncode == 0, written.stdout + written.stderr
+    data = np.genfromtxt(out, delimiter=",", names=True)
+    assert data["time"][-1] == pytest.approx(30.0)
+    for name in data.dtype.names:
+        assert np.all(np.isfinite(data[name])), name

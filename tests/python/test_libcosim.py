@@ -1,6 +1,7 @@
 """Both FMUs under libcosim (libcosimpy), a second, independent importer."""
 
 import numpy as np
+import pytest
 from fmpy import read_model_description
 from libcosimpy.CosimEnums import CosimVariableType
 from libcosimpy.CosimExecution import CosimExecution
@@ -34,15 +35,22 @@ def test_controller_alone_under_libcosim_reports_the_reference():
     assert np.allclose([values["q_des[1]"], values["q_des[2]"]], xd, atol=1e-12)
 
 
-def test_closed_loop_under_libcosim_is_stable_but_pays_for_its_one_step_transfer():
-    # libcosim ignores Enumeration variables (it warns), so `law` and `fault` keep their start
-    # values there: the proposed law, no fault. Compare with the same run through fmpy.
-    t, q, q_des = ftc_libcosim.closed_loop()
-    libcosim = ftc_libcosim.rmse(t, q, q_des)
-    fmpy = master.closed_loop(law="Proposed", fault="none").rmse()
-    print(f"RMSE libcosim {libcosim}, fmpy {fmpy}, ratio {libcosim / fmpy}")
-    assert np.all(np.isfinite(q)) and t[-1] > 29.9
-    assert np.all(libcosim < 1e-2), "the loop must still track"
-    # The delayed transfer costs accuracy; if this ever stops holding, libcosim changed its
-    # master and the README's note on it must be revisited.
-    assert np.all(libcosim > 5 * fmpy)
+@pytest.mark.parametrize("preset", [None, "balanced"])
+def test_under_libcosim_input_delay_1_recovers_the_gauss_seidel_accuracy(preset):
+    """libcosim sets the Integer selectors (law, fault, input_delay) and transfers values after
+    every slave stepped (Jacobi): the torque applied over [t_k, t_k+1) comes from q(t_k-1).
+    Uncompensated, the proposed law pays for it; with input_delay = 1 the controller predicts
+    over the delay and tracks as through ftc_master's Gauss-Seidel loop (target: 1.1x)."""
+    values = {**(master.load_preset(preset) if preset else {}), "law": 3}
+    reference = master.closed_loop(law="Proposed", fault="abrupt", preset=preset).rmse()
+    ratios = {}
+    for delay in (0, 1):
+        t, q, q_des = ftc_libcosim.closed_loop(controller_values={**values, "input_delay": delay}, plant_values={"fault": 2})
+        assert np.all(np.isfinite(q)) and t[-1] > 29.9
+        ratios[delay] = ftc_libcosim.rmse(t, q, q_des) / reference
+    print(f"preset {preset}: RMSE ratio libcosim/ftc_master, input_delay 0: {ratios[0]}, 1: {ratios[1]}")
+    assert np.all(ratios[1] <= 1.1), ratios
+    if preset is None:
+        # The paper's high-gain observer fed a torque other than the applied one: the cost the
+        # option removes (about 17-30x here). If this stops holding, libcosim changed its master.
+        assert np.all(ratios[0] > 5)
