@@ -5,6 +5,8 @@
 
 #[path = "build/description.rs"]
 mod description;
+#[path = "build/closed_loop.rs"]
+mod closed_loop;
 
 use description::*;
 use sha2::{Digest, Sha256};
@@ -29,18 +31,31 @@ fn main() {
     let exports = Path::new(&out_dir).join("exports.map");
     std::fs::write(&exports, "{\n  global: fmi2*;\n  local: callback_log; *;\n};\n").expect("OUT_DIR is writable");
     println!("cargo:rustc-cdylib-link-arg=-Wl,--version-script={}", exports.display());
+    let mut texts = std::collections::HashMap::new();
     for model in MODELS {
         let path = format!("modelDescription/{model}.xml");
         println!("cargo:rerun-if-changed={path}");
         let text = std::fs::read_to_string(&path)
             .unwrap_or_else(|e| fail(&path, &format!("cannot read the file: {e}")));
-        let description = parse(&path, &text);
-        check(&path, model, &description);
-        let guid = guid_of(&text);
-        let code = generate(model, &description, &text.replace(GUID_PLACEHOLDER, &guid), &guid);
-        let out = Path::new(&out_dir).join(format!("{model}_variables.rs"));
-        std::fs::write(&out, code).unwrap_or_else(|e| fail(&path, &format!("cannot write {out:?}: {e}")));
+        emit(&out_dir, model, &path, &text);
+        texts.insert(*model, text);
     }
+    // The closed loop's interface is composed from its parts', then checked like a file.
+    let parts = closed_loop::PARTS.map(|(_, model)| (parse(model, &texts[model]), texts[model].clone()));
+    let (xml, wiring) = closed_loop::compose([(&parts[0].0, parts[0].1.as_str()), (&parts[1].0, parts[1].1.as_str())]);
+    emit(&out_dir, "ArmClosedLoop", "ArmClosedLoop.xml (composed)", &xml);
+    let out = Path::new(&out_dir).join("ArmClosedLoop_wiring.rs");
+    std::fs::write(&out, wiring).unwrap_or_else(|e| fail("ArmClosedLoop", &format!("cannot write {out:?}: {e}")));
+}
+
+/// Checks one description and writes its variable tables to OUT_DIR.
+fn emit(out_dir: &str, model: &str, path: &str, text: &str) {
+    let description = parse(path, text);
+    check(path, model, &description);
+    let guid = guid_of(text);
+    let code = generate(model, &description, &text.replace(GUID_PLACEHOLDER, &guid), &guid);
+    let out = Path::new(out_dir).join(format!("{model}_variables.rs"));
+    std::fs::write(&out, code).unwrap_or_else(|e| fail(path, &format!("cannot write {out:?}: {e}")));
 }
 
 fn guid_of(text: &str) -> String {

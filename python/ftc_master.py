@@ -26,6 +26,7 @@ ROOT = Path(__file__).resolve().parents[1]
 FMU_DIR = ROOT / "target" / "fmu"
 CONTROLLER_FMU = FMU_DIR / "ArmController.fmu"
 PLANT_FMU = FMU_DIR / "ArmPlant.fmu"
+CLOSED_LOOP_FMU = FMU_DIR / "ArmClosedLoop.fmu"
 
 PRESETS_DIR = ROOT / "presets"
 PRESETS = ("paper", "paper_lpf", "quiet", "balanced", "precise")

@@ -244,4 +244,9 @@ proptest! {
     fn random_plant_sequences_follow_the_table(ops in prop::collection::vec(op(), 1..40)) {
         check_sequence(Which::Plant, ops)?;
     }
+
+    #[test]
+    fn random_closed_loop_sequences_follow_the_table(ops in prop::collection::vec(op(), 1..40)) {
+        check_sequence(Which::ClosedLoop, ops)?;
+    }
 }

@@ -262,7 +262,7 @@ fn instantiate_refuses_what_it_cannot_serve_and_logs_why() {
     assert!(last_message("rule4").contains("fmuType 0 is not fmi2CoSimulation"));
     let wrong = CString::new("{not-our-guid}").unwrap();
     assert!(inst(&name, fmi2Type_fmi2CoSimulation, &wrong, &callbacks).is_null());
-    assert!(last_message("rule4").contains("GUID {not-our-guid} is neither"));
+    assert!(last_message("rule4").contains("GUID {not-our-guid} is none of ArmController's"));
     assert!(inst(&name, fmi2Type_fmi2CoSimulation, &guid, ptr::null()).is_null());
     let no_logger = fmi2CallbackFunctions { logger: None, ..callbacks };
     assert!(inst(&name, fmi2Type_fmi2CoSimulation, &guid, &no_logger).is_null());

@@ -457,4 +457,9 @@ proptest! {
     fn extreme_plant_values_never_hang_or_yield_garbage((values, phase, steps) in case(Which::Plant)) {
         returns_within(LIVENESS, move || run_case(Which::Plant, values, phase, steps));
     }
+
+    #[test]
+    fn extreme_closed_loop_values_never_hang_or_yield_garbage((values, phase, steps) in case(Which::ClosedLoop)) {
+        returns_within(LIVENESS, move || run_case(Which::ClosedLoop, values, phase, steps));
+    }
 }

@@ -7,6 +7,7 @@ use std::process::Command;
 use fmi_sys::fmi2::logger::callback_logger_handler;
 use fmi_sys::fmi2::*;
 use ftc_fmu::fmi2::*;
+use ftc_fmu::models::closed_loop::ArmClosedLoop;
 use ftc_fmu::models::controller::ArmController;
 use ftc_fmu::models::plant::ArmPlant;
 use ftc_fmu::models::Model;
@@ -67,6 +68,7 @@ fn lifecycle_cycles() {
     let models = [
         (CString::new(ArmController::DESCRIPTION.guid).unwrap(), CString::new("stress-controller").unwrap()),
         (CString::new(ArmPlant::DESCRIPTION.guid).unwrap(), CString::new("stress-plant").unwrap()),
+        (CString::new(ArmClosedLoop::DESCRIPTION.guid).unwrap(), CString::new("stress-closed-loop").unwrap()),
     ];
     let rounds: usize = std::env::var("LIFECYCLE_ROUNDS").ok().and_then(|s| s.parse().ok()).unwrap_or(1000);
     for _ in 0..rounds {

@@ -8,6 +8,7 @@ use super::instance::{Failure, Instance, Outcome, Slave};
 use super::logger::{Category, Logger};
 use super::panics;
 use super::state::{Function, State};
+use crate::models::closed_loop::ArmClosedLoop;
 use crate::models::controller::ArmController;
 use crate::models::pass_through::PassThrough;
 use crate::models::plant::ArmPlant;
@@ -123,6 +124,7 @@ fn instantiate_model(guid: &str, logger: Logger) -> Option<Component> {
     match guid {
         g if g == ArmController::DESCRIPTION.guid => Some(Box::new(Instance::<ArmController>::new(logger))),
         g if g == ArmPlant::DESCRIPTION.guid => Some(Box::new(Instance::<ArmPlant>::new(logger))),
+        g if g == ArmClosedLoop::DESCRIPTION.guid => Some(Box::new(Instance::<ArmClosedLoop>::new(logger))),
         g if g == PassThrough::DESCRIPTION.guid => Some(Box::new(Instance::<PassThrough>::new(logger))),
         _ => None,
     }
@@ -162,9 +164,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
         match instantiate_model(&guid, logger.clone()) {
             Some(component) => Some(Box::into_raw(Box::new(component)) as fmi2Component),
             None => refuse(format!(
-                "GUID {guid} is neither ArmController's {} nor ArmPlant's {}: the modelDescription.xml does not belong to this binary",
+                "GUID {guid} is none of ArmController's {}, ArmPlant's {} or ArmClosedLoop's {}: the modelDescription.xml does not belong to this binary",
                 ArmController::DESCRIPTION.guid,
-                ArmPlant::DESCRIPTION.guid
+                ArmPlant::DESCRIPTION.guid,
+                ArmClosedLoop::DESCRIPTION.guid
             )),
         }
     });

@@ -129,6 +129,11 @@ fn configure(store: &Store) -> Result<Config, String> {
 }
 
 impl ArmController {
+    /// The controller's clock: its period and the ticks taken.
+    pub fn clock(&self) -> SampleClock {
+        self.dynamic.clock
+    }
+
     fn from_parts(store: &Store, dynamic: Dynamic) -> Result<Self, String> {
         Ok(ArmController { config: configure(store)?, dynamic, last: Cell::new(None) })
     }

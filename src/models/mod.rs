@@ -1,6 +1,7 @@
 //! One small file per FMU. A model declares nothing its XML does not: its variables come from the
 //! tables build.rs generates, and it only maps them onto the core.
 
+pub mod closed_loop;
 pub mod codec;
 pub mod controller;
 pub mod description;

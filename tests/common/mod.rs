@@ -5,6 +5,7 @@
 use fmi_sys::fmi2::logger::callback_logger_handler;
 use fmi_sys::fmi2::*;
 use ftc_fmu::fmi2::*;
+use ftc_fmu::models::closed_loop::ArmClosedLoop;
 use ftc_fmu::models::controller::ArmController;
 use ftc_fmu::models::plant::ArmPlant;
 use ftc_fmu::models::Model;
@@ -60,6 +61,7 @@ pub fn last_message(instance: &str) -> String {
 pub enum Which {
     Controller,
     Plant,
+    ClosedLoop,
 }
 
 impl Which {
@@ -67,6 +69,7 @@ impl Which {
         match self {
             Which::Controller => ArmController::DESCRIPTION.guid,
             Which::Plant => ArmPlant::DESCRIPTION.guid,
+            Which::ClosedLoop => ArmClosedLoop::DESCRIPTION.guid,
         }
     }
     /// Value reference by variable name.
@@ -260,6 +263,7 @@ impl Which {
         match self {
             Which::Controller => ArmController::DESCRIPTION,
             Which::Plant => ArmPlant::DESCRIPTION,
+            Which::ClosedLoop => ArmClosedLoop::DESCRIPTION,
         }
     }
 }

@@ -11,9 +11,10 @@ from fmpy import read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 
 import arm_reference as arm
-from ftc_master import CONTROLLER_FMU, PLANT_FMU, Slave
+import ftc_master as master
+from ftc_master import CLOSED_LOOP_FMU, CONTROLLER_FMU, PLANT_FMU, Slave
 
-BOTH = [CONTROLLER_FMU, PLANT_FMU]
+BOTH = [CONTROLLER_FMU, PLANT_FMU, CLOSED_LOOP_FMU]
 
 
 @pytest.mark.parametrize("fmu", BOTH, ids=lambda p: p.stem)
@@ -168,7 +169,7 @@ def test_tau_is_computed_from_the_q_just_set():
     assert np.allclose(tau_next, expected, rtol=1e-12, atol=1e-9)
 
 
-@pytest.mark.parametrize("fmu", [CONTROLLER_FMU, PLANT_FMU], ids=["ArmController", "ArmPlant"])
+@pytest.mark.parametrize("fmu", BOTH, ids=lambda p: p.stem)
 def test_fmpy_simulate_with_no_flags_runs_each_fmu(fmu, tmp_path):
     """As a user would: `fmpy simulate X.fmu`. fmpy steps the 30 s default experiment at its own
     output interval (32 ms); the controller runs its 1 ms ticks inside each step."""
@@ -184,3 +185,38 @@ def test_fmpy_simulate_with_no_flags_runs_each_fmu(fmu, tmp_path):
     assert data["time"][-1] == pytest.approx(30.0)
     for name in data.dtype.names:
         assert np.all(np.isfinite(data[name])), name
+
+
+def test_the_closed_loop_fmu_equals_the_two_fmu_loop_through_fmpy_simulate(tmp_path):
+    """`fmpy simulate ArmClosedLoop.fmu --start-values plant.fault 2`, no other flags: at its
+    output points (every 32 ms), q within 1e-9 rad of case 2 through ftc_master's two-FMU loop."""
+    fmpy = Path(sys.executable).parent / "fmpy"
+    out = tmp_path / "closed_loop.csv"
+    run = subprocess.run([str(fmpy), "simulate", str(CLOSED_LOOP_FMU), "--start-values", "plant.fault", "2",
+                          "--output-file", str(out)], cwd=tmp_path, capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, run.stdout + run.stderr
+    with open(out) as f:
+        header = [h.strip('"') for h in f.readline().strip().split(",")]
+    data = np.loadtxt(out, delimiter=",", skiprows=1)
+    column = {name: data[:, i] for i, name in enumerate(header)}
+    assert column["time"][-1] == pytest.approx(30.0) and len(data) > 900
+    two_fmus = master.closed_loop(law="Proposed", fault="abrupt")
+    k = np.rint(column["time"] / 1e-3).astype(int)
+    for j in (1, 2):
+        deviation = np.max(np.abs(column[f"plant.q[{j}]"] - two_fmus.plant[f"q[{j}]"][k]))
+        assert deviation < 1e-9, (j, deviation)
+    # The fault acts from 10 s: the loop recovers as in the paper's case 2.
+    late = column["time"] > 12.0
+    assert np.max(np.abs(column["controller.e[1]"][late])) < 1e-3
+
+
+def test_the_closed_loop_fmu_names_every_part_variable_and_wires_q_and_tau_inside():
+    names = {v.name: v for v in read_model_description(str(CLOSED_LOOP_FMU)).modelVariables}
+    for part, fmu in (("controller", CONTROLLER_FMU), ("plant", PLANT_FMU)):
+        for v in read_model_description(str(fmu)).modelVariables:
+            wired = (part, v.causality, v.name.split("[")[0]) in (("controller", "input", "q"), ("plant", "input", "tau"))
+            composite = names.get(f"{part}.{v.name}")
+            assert (composite is None) == wired, v.name
+            if composite is not None:
+                assert (composite.causality, composite.variability, composite.type, composite.start, composite.unit) == \
+                       (v.causality, v.variability, v.type, v.start, v.unit), v.name

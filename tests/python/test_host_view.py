@@ -12,7 +12,7 @@ from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 from fmpy.logging import addLoggerProxy
 
 import ftc_master as master
-from ftc_master import CONTROLLER_FMU, PLANT_FMU, Slave
+from ftc_master import CLOSED_LOOP_FMU, CONTROLLER_FMU, PLANT_FMU, Slave
 
 # The 34 functions of FMI 2.0 co-simulation (fmi2FunctionTypes.h without the ME-only ones).
 FMI2_CS_FUNCTIONS = {
@@ -27,7 +27,7 @@ FMI2_CS_FUNCTIONS = {
 }
 
 
-@pytest.mark.parametrize("fmu", [CONTROLLER_FMU, PLANT_FMU], ids=lambda p: p.stem)
+@pytest.mark.parametrize("fmu", [CONTROLLER_FMU, PLANT_FMU, CLOSED_LOOP_FMU], ids=lambda p: p.stem)
 def test_binary_exports_exactly_the_fmi2_functions(fmu, tmp_path):
     with zipfile.ZipFile(fmu) as z:
         so = z.extract(f"binaries/linux64/{fmu.stem}.so", tmp_path)
@@ -132,6 +132,32 @@ def test_fmu_state_round_trips_in_memory_and_serialized():
         s.fmu.freeFMUstate(st)
     for s in (c, p, c2, p2):
         s.fmu.reset()
+        s.free()
+
+
+def test_closed_loop_fmu_state_round_trips_at_coarse_steps():
+    loop = Slave(CLOSED_LOOP_FMU, "loop").initialise({"plant.fault": 2}, stop_time=30.0)
+    names = loop.vrs(["plant.q[1]", "plant.q[2]", "controller.tau[1]"])
+
+    def run(t, steps, h=0.0375):
+        out = []
+        for k in range(steps):
+            loop.fmu.doStep(currentCommunicationPoint=t + k * h, communicationStepSize=h)
+            out.append(loop.fmu.getReal(names))
+        return np.array(out)
+
+    run(0.0, 200)
+    state = loop.fmu.getFMUstate()
+    blob = loop.fmu.serializeFMUstate(state)
+    first = run(7.5, 100)
+    loop.fmu.setFMUstate(state)
+    assert np.array_equal(run(7.5, 100), first)
+    fresh = Slave(CLOSED_LOOP_FMU, "loop2")
+    fresh.fmu.setFMUstate(fresh.fmu.deSerializeFMUstate(blob))
+    loop, other = fresh, loop
+    assert np.array_equal(run(7.5, 100), first)
+    other.fmu.freeFMUstate(state)
+    for s in (other, fresh):
         s.free()
 
 

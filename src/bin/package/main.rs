@@ -3,6 +3,7 @@
 //! binaries/linux64/<modelIdentifier>.so and documentation/index.html; the controller also
 //! carries the tuning presets under resources/presets/.
 
+use ftc_fmu::models::closed_loop::ArmClosedLoop;
 use ftc_fmu::models::controller::ArmController;
 use ftc_fmu::models::description::{Causality, Kind, ModelDescription};
 use ftc_fmu::models::pass_through::PassThrough;
@@ -33,6 +34,14 @@ fn overview(model: &str) -> &'static str {
     match model {
         "PassThrough" => "A benchmark helper that copies its two inputs to twelve outputs and does nothing else: \
             driving two of them in the arm loop's call pattern measures a master's own overhead.",
+        "ArmClosedLoop" => "The ArmController and the ArmPlant wired in one FMU, for tools that import a single FMU \
+            (fmpy simulate, Simulink's FMU block, a ROS node) and for fast sweeps: at every tick of the controller's \
+            <code>controller.sample_period</code> the plant's measured <code>q</code> feeds the controller and its \
+            <code>tau</code> the plant, exactly as the two-FMU loop at that period, however coarse the communication \
+            step. Every parameter and output of both parts is here as <code>controller.&lt;name&gt;</code> and \
+            <code>plant.&lt;name&gt;</code>; the external reference inputs are <code>controller.q_ref</code>, \
+            <code>controller.qdot_ref</code>, <code>controller.qddot_ref</code>. Example: \
+            <code>fmpy simulate ArmClosedLoop.fmu --start-values plant.fault 2</code> runs the paper's case 2.",
         "ArmController" => "The extended state observer (ESO, eq. 5) estimates the joint velocities and the lumped \
             unknown input (friction, disturbance and actuator fault) from measured positions alone; a computed-torque \
             controller uses these estimates. <code>law</code> selects plain CTC, CTC with the traditional ESO \
@@ -156,6 +165,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let presets: Vec<_> = presets()?.into_iter().map(|(name, bytes)| (format!("presets/{name}"), bytes)).collect();
     println!("wrote {}", write_fmu(ArmController::DESCRIPTION, &library, &out_dir, &presets)?.display());
     println!("wrote {}", write_fmu(ArmPlant::DESCRIPTION, &library, &out_dir, &[])?.display());
+    println!("wrote {}", write_fmu(ArmClosedLoop::DESCRIPTION, &library, &out_dir, &[])?.display());
     // The benchmarks' do-nothing FMU, kept apart from the two that users take.
     let bench_dir = out_dir.join("bench");
     std::fs::create_dir_all(&bench_dir)?;
