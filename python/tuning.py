@@ -3,6 +3,10 @@
 (payload +50 %, a one-sample computation delay), all through the FMUs with fmpy. Writes
 results/tuning.md and results/tuning.png.
 
+`scripts/tuning.sh` runs the study as the sweep sweeps/tuning.toml and then `tuning.py --sweep
+results/sweeps/tuning`, which builds the same rows from its runs.parquet (the same numbers, tested);
+without --sweep this script runs the rows itself, one after the other.
+
 Metrics over 3-30 s: tracking RMSE of q_true - q_des (per joint, then RMS over the joints), and
 torque noise: the std of tau minus its centred 51-sample moving average (per joint, then RMS over
 the joints; the last 25 samples, whose window runs past the end, are left out)."""
@@ -73,13 +77,47 @@ def study(seeds=SEEDS):
     return rows
 
 
-def report(rows) -> str:
+CONDITIONS = ("noise 1e-5 rad", "16-bit encoder", "noise + payload m2 = 1.95", "noise + one-sample delay")
+THROUGH_FMPY = ("Case 2 (abrupt fault), h = 1 ms, through ArmController.fmu and ArmPlant.fmu with fmpy\n"
+                "(`python/tuning.py`).")
+THROUGH_SWEEP = ("Case 2 (abrupt fault), 1 ms ticks, by the sweep `sweeps/tuning.toml` (`scripts/tuning.sh`): the\n"
+                 "noise and payload rows on ArmClosedLoop.fmu, the encoder and delay rows on ArmController.fmu\n"
+                 "and ArmPlant.fmu through the fmpy master, h = 1 ms.")
+
+
+def rows_from_sweep(folder: Path):
+    """The study's rows from the sweep sweeps/tuning.toml (its runs.parquet), in study()'s order:
+    {(condition, preset, law): (rmse, torque noise)}, the noise rows the mean over the seeds."""
+    import pyarrow.parquet as pq
+    t = pq.read_table(folder / "runs.parquet").to_pydict()
+    found = {}
+    for i, rid in enumerate(t["run_id"]):
+        if t["status"][i] not in ("OK", "Warning"):
+            raise ValueError(f"run {rid} ({t['scenario'][i]}, {t['preset'][i]}, {t['law'][i]}) failed: {t['message'][i]}")
+        seed = t["plant.sensor.seed"][i] if "plant.sensor.seed" in t else 0
+        found.setdefault((t["scenario"][i], t["preset"][i], t["law"][i]), {})[rid] = (seed, t["rmse"][i], t["torque_noise"][i])
+    rows = {}
+    for preset in master.PRESETS:
+        for law in LAWS:
+            for condition in CONDITIONS[:2]:
+                rows[(condition, preset, law)] = None
+        for condition in CONDITIONS[2:]:
+            rows[(condition, preset, "Proposed")] = None
+    for key in rows:
+        values = sorted(found.get(key, {}).values())  # by seed, the order mean_over_seeds adds them in
+        if not values:
+            raise ValueError(f"{folder}: no run for {key}: run `bash scripts/sweep.sh sweeps/tuning.toml` first")
+        rows[key] = (float(np.mean([v[1] for v in values])), float(np.mean([v[2] for v in values])))
+    return rows
+
+
+def report(rows, how: str = THROUGH_FMPY) -> str:
     base = rows[("noise 1e-5 rad", "paper", "Proposed")]
     lines = [
         "# Tuning study: the paper's loop with real sensors",
         "",
-        "Case 2 (abrupt fault), h = 1 ms, through ArmController.fmu and ArmPlant.fmu with fmpy",
-        "(`python/tuning.py`). Tracking RMSE of q_true - q_des and torque noise (std of tau minus its",
+        *how.splitlines(),
+        "Tracking RMSE of q_true - q_des and torque noise (std of tau minus its",
         f"centred {WINDOW}-sample moving average), both over 3-30 s and RMS over the joints. The noise",
         f"rows are the mean of seeds {', '.join(map(str, SEEDS))}; ratios are to the `paper` preset's proposed law",
         "under the same noise. Payload: the plant's m2 = 1.95 kg (+50 %), the controller keeps its",
@@ -121,10 +159,16 @@ def plot(rows, path: Path):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--out", type=Path, default=master.ROOT / "results")
+    parser.add_argument("--sweep", type=Path, metavar="DIR",
+                        help="the rows from a run of sweeps/tuning.toml (e.g. results/sweeps/tuning) instead of running them here")
     args = parser.parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
-    rows = study()
-    text = report(rows)
+    if args.sweep:
+        rows = rows_from_sweep(args.sweep)
+        text = report(rows, THROUGH_SWEEP)
+    else:
+        rows = study()
+        text = report(rows)
     (args.out / "tuning.md").write_text(text)
     plot(rows, args.out / "tuning.png")
     print(text)
