@@ -173,12 +173,20 @@ class Spec:
         """Lines saying what each scenario varies."""
         lines = []
         for s in self.scenarios:
-            parts = [f"`{k}` ∈ {_fmt_list(v)}" for k, v in s.grid.items()]
+            named = lambda k, v: [{c: n for n, c in NAMED[k].items()}.get(x, x) for x in v] if k in NAMED else v  # noqa: E731
+            parts = [f"`{k}` ∈ {_fmt_list(named(k, v))}" for k, v in s.grid.items()]
             parts += [f"`{k}` ~ {d}({', '.join(_fmt(x) for x in p)})" for k, (d, p) in s.random.items()]
             if s.count:
                 parts.append(f"{s.count} draws (seed {s.seed})")
             lines.append(f"{s.name}: " + ("; ".join(parts) if parts else "nothing varied"))
         return lines
+
+
+def display(name: str, value) -> str:
+    """A setting as a spec would give it: selectors by name."""
+    if name in NAMED:
+        return next((n for n, c in NAMED[name].items() if c == value), str(value))
+    return _fmt(value)
 
 
 def _fmt(x) -> str:
@@ -1044,6 +1052,31 @@ class SweepError(RuntimeError):
     pass
 
 
+def probe(address: str, timeout: float) -> dict:
+    """The scheduler's identity, or SweepError within `timeout` seconds: an address nobody listens
+    on, or something that listens and never answers (Client's own timeout covers only the first)."""
+    import asyncio
+    from distributed.comm import connect as comm_connect
+
+    async def ask():
+        comm = await comm_connect(address, timeout=timeout)
+        try:
+            await comm.write({"op": "identity", "reply": True})
+            return await comm.read()
+        finally:
+            comm.abort()
+
+    try:
+        identity = asyncio.run(asyncio.wait_for(ask(), timeout))
+    except asyncio.TimeoutError:
+        raise SweepError(f"the Dask scheduler at {address} does not answer: no reply within {timeout:g} s (is it running, and is this its address?)") from None
+    except (OSError, ValueError, TypeError) as e:
+        raise SweepError(f"cannot reach the Dask scheduler at {address} within {timeout:g} s: {e}") from None
+    if not isinstance(identity, dict) or identity.get("type") != "Scheduler":
+        raise SweepError(f"{address} answers, but is not a Dask scheduler ({str(identity)[:200]})")
+    return identity
+
+
 def connect(scheduler: str | None, workers: int | None, timeout: float, worker_timeout: float):
     """(client, cluster or None). A scheduler that does not answer is a SweepError within `timeout`."""
     import logging
@@ -1053,6 +1086,7 @@ def connect(scheduler: str | None, workers: int | None, timeout: float, worker_t
         cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
                                silence_logs=logging.ERROR, host="127.0.0.1")
         return Client(cluster), cluster
+    probe(scheduler, timeout)
     try:
         client = Client(scheduler, timeout=timeout)
     except (OSError, TimeoutError, ValueError) as e:
@@ -1234,12 +1268,14 @@ def main(argv=None) -> int:
     p.add_argument("--batch", type=int, help="runs per Dask task (default: about a second of work)")
     p.add_argument("--out", type=Path, help="results folder (default results/sweeps/<name>)")
     p.add_argument("--timeout", type=float, default=5.0, help="seconds to reach the scheduler (default 5)")
+    p.add_argument("--part-rows", type=int, default=256, help="rows per part of runs.parquet (default 256; "
+                   "a part is also written every 5 s)")
     p.add_argument("--no-progress", action="store_true")
     p.add_argument("--check", action="store_true", help="check the spec and print its runs, run nothing")
     a = p.parse_args(argv)
     if a.resume and a.overwrite:
         p.error("--resume and --overwrite exclude each other")
-    for name in ("workers", "batch"):
+    for name in ("workers", "batch", "part_rows"):
         if getattr(a, name) is not None and getattr(a, name) <= 0:
             p.error(f"--{name} must be positive")
     try:
@@ -1254,7 +1290,8 @@ def main(argv=None) -> int:
         return 0
     try:
         outcome = run_sweep(spec, a.out, resume=a.resume, overwrite=a.overwrite, scheduler=a.scheduler,
-                            workers=a.workers, batch=a.batch, progress=not a.no_progress, connect_timeout=a.timeout)
+                            workers=a.workers, batch=a.batch, progress=not a.no_progress, connect_timeout=a.timeout,
+                            flush_rows=a.part_rows)
     except SweepError as e:
         print(f"error: {e}", file=sys.stderr)
         return 3

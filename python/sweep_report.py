@@ -128,7 +128,7 @@ def summary(spec: sweep.Spec, out: Path, rows: dict, left_out: dict) -> str:
                   "spec (written by an earlier version of it).", ""]
     lines += ["## Scenarios", ""]
     for s, line in zip(spec.scenarios, spec.describe_varied()):
-        fixed = ", ".join(f"`{k}` = {sweep._fmt(v)}" for k, v in s.fixed.items()) or "none"
+        fixed = ", ".join(f"`{k}` = {sweep.display(k, v)}" for k, v in s.fixed.items()) or "none"
         lines += [f"- {line}. Fixed: {fixed}. {how[s.fmu]}, {s.stop_time:g} s"
                   + (f", steps of {s.step:g} s" if s.step else "") + f", metrics from the {'FMU' if s.metrics == 'fmu' else 'samples'}."]
     lines.append("")
