@@ -8,6 +8,27 @@ use std::fmt::Write as _;
 
 /// The parts of the closed loop, in the order of their indices in the wiring tables.
 pub const PARTS: [(&str, &str); 2] = [("controller", "ArmController"), ("plant", "ArmPlant")];
+/// The part index of the loop's own variables in the wiring tables.
+const LOOP_ITSELF: usize = 2;
+
+/// The loop's own variables: (name, causality, type, unit, start, description).
+const MONITOR: &[(&str, &str, &str, &str, &str, &str)] = &[
+    ("monitor.start", "parameter", "Real", "s", "3", "Start of the window over which the monitor's metrics are taken (the paper's Table 2 uses 3 s)"),
+    ("monitor.recovery_bound", "parameter", "Real", "rad", "0.001", "Tracking error below which a joint counts as recovered from the fault (monitor.recovery_time)"),
+    ("monitor.divergence_bound", "parameter", "Real", "rad", "1", "Tracking error beyond which the run counts as diverged (monitor.diverged)"),
+    ("monitor.rmse[1]", "output", "Real", "rad", "", "RMS of plant.q_true[1] - controller.q_des[1] over the window, from every tick"),
+    ("monitor.rmse[2]", "output", "Real", "rad", "", "RMS of plant.q_true[2] - controller.q_des[2] over the window, from every tick"),
+    ("monitor.max_error[1]", "output", "Real", "rad", "", "Largest |plant.q_true[1] - controller.q_des[1]| over the window"),
+    ("monitor.max_error[2]", "output", "Real", "rad", "", "Largest |plant.q_true[2] - controller.q_des[2]| over the window"),
+    ("monitor.peak_torque[1]", "output", "Real", "N.m", "", "Largest |controller.tau[1]| over the window"),
+    ("monitor.peak_torque[2]", "output", "Real", "N.m", "", "Largest |controller.tau[2]| over the window"),
+    ("monitor.torque_noise[1]", "output", "Real", "N.m", "", "Standard deviation of controller.tau[1] minus its centred 51-tick moving average over the window (the last 25 ticks left out)"),
+    ("monitor.torque_noise[2]", "output", "Real", "N.m", "", "Standard deviation of controller.tau[2] minus its centred 51-tick moving average over the window (the last 25 ticks left out)"),
+    ("monitor.recovery_time[1]", "output", "Real", "s", "", "Time from the fault onset (the earliest Tf of the active fault) to the last tick with |error of joint 1| above monitor.recovery_bound; 0 if none"),
+    ("monitor.recovery_time[2]", "output", "Real", "s", "", "Time from the fault onset (the earliest Tf of the active fault) to the last tick with |error of joint 2| above monitor.recovery_bound; 0 if none"),
+    ("monitor.diverged", "output", "Boolean", "", "", "Whether the tracking error of a joint exceeded monitor.divergence_bound at some tick"),
+];
+
 /// Inputs that the loop wires inside: (part, input name prefix) fed by the other part.
 const WIRED: [(&str, &str); 2] = [("controller", "q["), ("plant", "tau[")];
 
@@ -132,6 +153,27 @@ pub fn compose(parts: [(&Description, &str); 2]) -> (String, String) {
         .unwrap();
         sources[store_index(&v.kind)].push(format!("({p}, {})", slot_in_part[p][k - 1]));
     }
+    // The loop's own variables: the run's metrics, accumulated at every tick (src/core/monitor.rs).
+    let mut own_outputs = Vec::new();
+    for (k, &(name, causality, kind, unit, start, description)) in MONITOR.iter().enumerate() {
+        let index = chosen.len() + k + 1;
+        let (variability, initial, start) = match (causality, kind) {
+            ("parameter", _) => ("fixed", String::new(), format!(r#" min="0" start="{start}""#)),
+            (_, "Boolean") => ("discrete", r#" initial="calculated""#.to_string(), String::new()),
+            _ => ("continuous", r#" initial="calculated""#.to_string(), String::new()),
+        };
+        let unit = if unit.is_empty() { String::new() } else { format!(r#" unit="{unit}""#) };
+        writeln!(
+            x,
+            r#"    <ScalarVariable name="{name}" valueReference="{index}" causality="{causality}" variability="{variability}"{initial} description="{}"><{kind}{unit}{start}/></ScalarVariable>"#,
+            escape(description)
+        )
+        .unwrap();
+        if causality == "output" {
+            own_outputs.push(index);
+        }
+        sources[store_index(kind)].push(format!("({LOOP_ITSELF}, 0)"));
+    }
     writeln!(x, "  </ModelVariables>\n\n  <ModelStructure>\n    <Outputs>").unwrap();
     let composite_index = |p: usize, k: usize| chosen.iter().find(|c| c.1 == p && c.3 == k).map(|c| c.0);
     let mut initial_unknowns = Vec::new();
@@ -146,6 +188,10 @@ pub fn compose(parts: [(&Description, &str); 2]) -> (String, String) {
             initial_unknowns.push(composite_index(p, *k).expect("initial unknowns are never wired inside"));
         }
     }
+    for index in &own_outputs {
+        writeln!(x, r#"      <Unknown index="{index}" dependencies=""/>"#).unwrap();
+        initial_unknowns.push(*index);
+    }
     writeln!(x, "    </Outputs>\n    <InitialUnknowns>").unwrap();
     for index in initial_unknowns {
         writeln!(x, r#"      <Unknown index="{index}"/>"#).unwrap();
@@ -154,7 +200,7 @@ pub fn compose(parts: [(&Description, &str); 2]) -> (String, String) {
 
     let mut wiring = String::new();
     writeln!(wiring, "// Generated by build.rs (build/closed_loop.rs). Do not edit.").unwrap();
-    writeln!(wiring, "/// For every slot of the closed loop's stores: the part (0 controller, 1 plant) and its slot there.").unwrap();
+    writeln!(wiring, "/// For every slot of the closed loop's stores: the part (0 controller, 1 plant, 2 the loop's own monitor) and its slot there.").unwrap();
     for (s, store) in ["REAL", "INTEGER", "BOOLEAN"].iter().enumerate() {
         writeln!(wiring, "pub const {store}_SOURCES: [(u8, usize); {}] = [{}];", sources[s].len(), sources[s].join(", ")).unwrap();
     }

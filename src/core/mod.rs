@@ -6,6 +6,7 @@ pub mod closed_loop;
 pub mod control;
 pub mod eso;
 pub mod manipulator;
+pub mod monitor;
 pub mod num;
 pub mod plant;
 pub mod sampled;

@@ -8,6 +8,8 @@ use super::codec::{StateReader, StateWriter};
 use super::controller::{variables as c, ArmController};
 use super::plant::{variables as p, ArmPlant};
 use super::{Exchange, Model, StepRefusal, StepWarning};
+use crate::core::monitor::{Monitor, MonitorSettings};
+use crate::core::Vector;
 use crate::models::description::*;
 
 pub mod variables {
@@ -15,9 +17,10 @@ pub mod variables {
     include!(concat!(env!("OUT_DIR"), "/ArmClosedLoop_variables.rs"));
     include!(concat!(env!("OUT_DIR"), "/ArmClosedLoop_wiring.rs"));
 }
-use variables::{Store, BOOLEAN_SOURCES, INTEGER_SOURCES, REAL_SOURCES};
+use variables::{boolean, real, Store, BOOLEAN_SOURCES, INTEGER_SOURCES, REAL_SOURCES};
 
 const CONTROLLER: u8 = 0;
+const PLANT: u8 = 1;
 
 /// Inside the loop the controller sees its q set at every tick, before its tau is read: a
 /// Gauss-Seidel exchange.
@@ -29,27 +32,64 @@ pub struct ArmClosedLoop {
     plant: ArmPlant,
     controller_store: c::Store,
     plant_store: p::Store,
+    monitor: Monitor<2>,
 }
 
 /// Copies every value of the composite store into the parts' stores (the wired inputs are not
 /// in the composite and keep what the parts' stores hold).
 fn split_into(store: &Store, controller: &mut c::Store, plant: &mut p::Store) {
     for (slot, &(part, at)) in REAL_SOURCES.iter().enumerate() {
-        if part == CONTROLLER { controller.real[at] = store.real[slot] } else { plant.real[at] = store.real[slot] }
+        match part {
+            CONTROLLER => controller.real[at] = store.real[slot],
+            PLANT => plant.real[at] = store.real[slot],
+            _ => {}
+        }
     }
     for (slot, &(part, at)) in INTEGER_SOURCES.iter().enumerate() {
-        if part == CONTROLLER { controller.integer[at] = store.integer[slot] } else { plant.integer[at] = store.integer[slot] }
+        match part {
+            CONTROLLER => controller.integer[at] = store.integer[slot],
+            PLANT => plant.integer[at] = store.integer[slot],
+            _ => {}
+        }
     }
     for (slot, &(part, at)) in BOOLEAN_SOURCES.iter().enumerate() {
-        if part == CONTROLLER { controller.boolean[at] = store.boolean[slot] } else { plant.boolean[at] = store.boolean[slot] }
+        match part {
+            CONTROLLER => controller.boolean[at] = store.boolean[slot],
+            PLANT => plant.boolean[at] = store.boolean[slot],
+            _ => {}
+        }
     }
 }
 
 /// The Reals of the parts' stores (their outputs) back into the composite store.
 fn gather(store: &mut Store, controller: &c::Store, plant: &p::Store) {
     for (slot, &(part, at)) in REAL_SOURCES.iter().enumerate() {
-        store.real[slot] = if part == CONTROLLER { controller.real[at] } else { plant.real[at] };
+        match part {
+            CONTROLLER => store.real[slot] = controller.real[at],
+            PLANT => store.real[slot] = plant.real[at],
+            _ => {}
+        }
     }
+}
+
+/// The monitor's settings: its parameters, and the onset of the plant's active fault.
+fn monitor_settings(store: &Store, plant: &p::Store) -> Result<MonitorSettings, String> {
+    let onset = |slots: [usize; 2]| plant.real[slots[0]].min(plant.real[slots[1]]);
+    let fault_onset = match plant.integer[p::integer::FAULT] {
+        1 => onset(p::real::INCIPIENT_TF),
+        2 => onset(p::real::ABRUPT_TF),
+        _ => f64::INFINITY,
+    };
+    let settings = MonitorSettings {
+        start: store.real[real::MONITOR_START],
+        recovery_bound: store.real[real::MONITOR_RECOVERY_BOUND],
+        divergence_bound: store.real[real::MONITOR_DIVERGENCE_BOUND],
+        fault_onset,
+    };
+    if !(settings.divergence_bound > 0.0) {
+        return Err("monitor.divergence_bound must be positive".into());
+    }
+    Ok(settings)
 }
 
 fn split(store: &Store) -> (c::Store, p::Store) {
@@ -63,6 +103,17 @@ fn part_error(part: &str) -> impl Fn(String) -> String + '_ {
 }
 
 impl ArmClosedLoop {
+    /// One sample for the monitor at a tick, from the parts' outputs there; each tick once
+    /// (the last sample of a step is the first of the next).
+    fn record(monitor: &mut Monitor<2>, controller: &ArmController, cs: &c::Store, ps: &p::Store, t: f64) {
+        if monitor.recorded > controller.clock().ticks {
+            return;
+        }
+        let pair = |store: &[f64], slots: [usize; 2]| Vector::<2>::new(store[slots[0]], store[slots[1]]);
+        let error = pair(&ps.real, p::real::Q_TRUE) - pair(&cs.real, c::real::Q_DES);
+        monitor.record(t, &error, &pair(&cs.real, c::real::TAU));
+    }
+
     /// The loop's exchange at a tick at `time`: the plant's q to the controller, the
     /// controller's tau to the plant, each part's outputs computed on the way.
     fn exchange(controller: &ArmController, plant: &ArmPlant, cs: &mut c::Store, ps: &mut p::Store, time: f64) {
@@ -85,7 +136,8 @@ impl Model for ArmClosedLoop {
     fn check(store: &Store) -> Result<(), String> {
         let (cs, ps) = split(store);
         ArmController::check(&cs).map_err(part_error("controller"))?;
-        ArmPlant::check(&ps).map_err(part_error("plant"))
+        ArmPlant::check(&ps).map_err(part_error("plant"))?;
+        monitor_settings(store, &ps).map(|_| ())
     }
 
     fn initial(store: &Store, time: f64) -> Result<Self, String> {
@@ -97,7 +149,8 @@ impl Model for ArmClosedLoop {
             cs.real[to] = ps.real[from];
         }
         let controller = ArmController::initial(&cs, time).map_err(part_error("controller"))?;
-        Ok(ArmClosedLoop { controller, plant, controller_store: cs, plant_store: ps })
+        let monitor = Monitor::new(monitor_settings(store, &ps)?);
+        Ok(ArmClosedLoop { controller, plant, controller_store: cs, plant_store: ps, monitor })
     }
 
     fn retune(&mut self, store: &Store) -> Result<(), String> {
@@ -115,6 +168,19 @@ impl Model for ArmClosedLoop {
         split_into(store, &mut cs, &mut ps);
         Self::exchange(&self.controller, &self.plant, &mut cs, &mut ps, time);
         gather(store, &cs, &ps);
+        let m = self.monitor.metrics();
+        let outputs = [
+            (real::MONITOR_RMSE, m.rmse),
+            (real::MONITOR_MAX_ERROR, m.max_error),
+            (real::MONITOR_PEAK_TORQUE, m.peak_torque),
+            (real::MONITOR_TORQUE_NOISE, m.torque_noise),
+            (real::MONITOR_RECOVERY_TIME, m.recovery_time),
+        ];
+        for (slots, value) in outputs {
+            store.real[slots[0]] = value[0];
+            store.real[slots[1]] = value[1];
+        }
+        store.boolean[boolean::MONITOR_DIVERGED] = m.diverged;
     }
 
     fn do_step(&mut self, store: &Store, time: f64, h: f64, _: &Exchange) -> Result<Option<StepWarning>, StepRefusal> {
@@ -130,6 +196,7 @@ impl Model for ArmClosedLoop {
         }
         let (mut controller, mut plant) = (self.controller.clone(), self.plant.clone());
         let (mut cs, mut ps) = (self.controller_store.clone(), self.plant_store.clone());
+        let mut monitor = self.monitor;
         split_into(store, &mut cs, &mut ps);
         let end = time + h;
         let mut t = time;
@@ -145,6 +212,9 @@ impl Model for ArmClosedLoop {
             let last = ends_on_it || boundary > end;
             let piece = if on_tick && (!last || ends_on_it) { clock.period } else if last { end - t } else { boundary - t };
             Self::exchange(&controller, &plant, &mut cs, &mut ps, t);
+            if on_tick {
+                Self::record(&mut monitor, &controller, &cs, &ps, t);
+            }
             let stepped = controller.do_step(&cs, t, piece, &GAUSS_SEIDEL).map_err(|r| prefixed("controller", r))?;
             warning = warning.or(stepped);
             plant.do_step(&ps, t, piece, &Exchange::default()).map_err(|r| prefixed("plant", r))?;
@@ -154,21 +224,28 @@ impl Model for ArmClosedLoop {
             t = boundary;
         }
         Self::exchange(&controller, &plant, &mut cs, &mut ps, end);
-        (self.controller, self.plant, self.controller_store, self.plant_store) = (controller, plant, cs, ps);
+        if controller.clock().due_at(end) {
+            Self::record(&mut monitor, &controller, &cs, &ps, end);
+        }
+        (self.controller, self.plant, self.controller_store, self.plant_store, self.monitor) = (controller, plant, cs, ps, monitor);
         Ok(warning)
     }
 
     fn save_state(&self, out: &mut StateWriter) {
         self.controller.save_state(out);
         self.plant.save_state(out);
+        self.monitor.save(&mut |x| out.f64(x));
     }
 
     fn restore_state(store: &Store, input: &mut StateReader) -> Result<Self, String> {
         let (cs, ps) = split(store);
         let controller = ArmController::restore_state(&cs, input).map_err(part_error("controller"))?;
         let plant = ArmPlant::restore_state(&ps, input).map_err(part_error("plant"))?;
+        // −inf marks "never"; NaN is never a monitor value.
+        let monitor = Monitor::restore(monitor_settings(store, &ps)?, &mut || input.f64("monitor state").ok().filter(|x| !x.is_nan()))
+            .ok_or("the serialized FMU state holds an impossible monitor state")?;
         // The wired inputs are exchanged afresh before every use (outputs, steps).
-        Ok(ArmClosedLoop { controller, plant, controller_store: cs, plant_store: ps })
+        Ok(ArmClosedLoop { controller, plant, controller_store: cs, plant_store: ps, monitor })
     }
 }
 
