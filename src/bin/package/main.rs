@@ -1,7 +1,10 @@
 //! `cargo run --release --bin package`: writes target/fmu/ArmController.fmu and
 //! target/fmu/ArmPlant.fmu, each holding its modelDescription.xml, the shared library under
 //! binaries/linux64/<modelIdentifier>.so and documentation/index.html; the controller also
-//! carries the tuning presets under resources/presets/.
+//! carries the tuning presets under resources/presets/. Then the closed loop of both as an SSP
+//! 1.0 system, target/ssp/ArmLoop.ssp (see ssp.rs).
+
+mod ssp;
 
 use ftc_fmu::models::closed_loop::ArmClosedLoop;
 use ftc_fmu::models::controller::ArmController;
@@ -170,5 +173,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let bench_dir = out_dir.join("bench");
     std::fs::create_dir_all(&bench_dir)?;
     println!("wrote {}", write_fmu(PassThrough::DESCRIPTION, &library, &bench_dir, &[])?.display());
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    match ssp::write(&out_dir, &root.join("presets"), &root.join("target").join("ssp")) {
+        Ok(path) => println!("wrote {}", path.display()),
+        Err(e) => {
+            eprintln!("package: could not write the SSP target/ssp/{}.ssp: {e}", ssp::SYSTEM);
+            std::process::exit(1);
+        }
+    }
     Ok(())
 }
