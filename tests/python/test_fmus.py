@@ -1,5 +1,6 @@
 """Each FMU on its own, as an importer sees it."""
 
+import csv
 import os
 import subprocess
 import sys
@@ -169,6 +170,18 @@ def test_tau_is_computed_from_the_q_just_set():
     assert np.allclose(tau_next, expected, rtol=1e-12, atol=1e-9)
 
 
+def read_result(path) -> dict:
+    """An `fmpy simulate --output-file` CSV by column; Booleans (written True/False) as 1/0."""
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    booleans = {"True": 1.0, "False": 0.0}
+
+    def number(text):
+        return booleans[text] if text in booleans else float(text)
+
+    return {name: np.array([number(row[k]) for row in rows[1:]]) for k, name in enumerate(rows[0])}
+
+
 @pytest.mark.parametrize("fmu", BOTH, ids=lambda p: p.stem)
 def test_fmpy_simulate_with_no_flags_runs_each_fmu(fmu, tmp_path):
     """As a user would: `fmpy simulate X.fmu`. fmpy steps the 30 s default experiment at its own
@@ -181,10 +194,10 @@ def test_fmpy_simulate_with_no_flags_runs_each_fmu(fmu, tmp_path):
     written = subprocess.run([str(fmpy), "simulate", str(fmu), "--output-file", str(out)], cwd=tmp_path,
                              capture_output=True, text=True, timeout=300)
     assert written.returncode == 0, written.stdout + written.stderr
-    data = np.genfromtxt(out, delimiter=",", names=True)
+    data = read_result(out)
     assert data["time"][-1] == pytest.approx(30.0)
-    for name in data.dtype.names:
-        assert np.all(np.isfinite(data[name])), name
+    for name, values in data.items():
+        assert np.all(np.isfinite(values)), name
 
 
 def test_the_closed_loop_fmu_equals_the_two_fmu_loop_through_fmpy_simulate(tmp_path):
@@ -195,11 +208,8 @@ def test_the_closed_loop_fmu_equals_the_two_fmu_loop_through_fmpy_simulate(tmp_p
     run = subprocess.run([str(fmpy), "simulate", str(CLOSED_LOOP_FMU), "--start-values", "plant.fault", "2",
                           "--output-file", str(out)], cwd=tmp_path, capture_output=True, text=True, timeout=300)
     assert run.returncode == 0, run.stdout + run.stderr
-    with open(out) as f:
-        header = [h.strip('"') for h in f.readline().strip().split(",")]
-    data = np.loadtxt(out, delimiter=",", skiprows=1)
-    column = {name: data[:, i] for i, name in enumerate(header)}
-    assert column["time"][-1] == pytest.approx(30.0) and len(data) > 900
+    column = read_result(out)
+    assert column["time"][-1] == pytest.approx(30.0) and len(column["time"]) > 900
     two_fmus = master.closed_loop(law="Proposed", fault="abrupt")
     k = np.rint(column["time"] / 1e-3).astype(int)
     for j in (1, 2):
