@@ -188,7 +188,7 @@ impl Model for ArmClosedLoop {
         let ticks = clock.ticks_in(time, h);
         if ticks > super::controller::MAX_TICKS_PER_CALL {
             return Err(StepRefusal::Discard(format!(
-                "step size {} s spans {ticks} ticks of the controller, more than the {} this FMU takes in one call; take steps of at most {} s",
+                "step size {} s spans more ticks of the controller than the {} this FMU takes in one call; take steps of at most {} s",
                 crate::core::num::Num(h),
                 super::controller::MAX_TICKS_PER_CALL,
                 crate::core::num::Num(super::controller::MAX_TICKS_PER_CALL as f64 * clock.period)

@@ -306,8 +306,8 @@ impl Model for ArmController {
         let ticks = clock.ticks_in(time, h);
         if ticks > MAX_TICKS_PER_CALL {
             return Err(StepRefusal::Discard(format!(
-                "step size {} s spans {ticks} ticks of sample_period = {} s, more than the {MAX_TICKS_PER_CALL} this FMU \
-                 takes in one call; take steps of at most {} s",
+                "step size {} s spans more ticks of sample_period = {} s than the {MAX_TICKS_PER_CALL} this FMU takes \
+                 in one call; take steps of at most {} s",
                 Num(h), Num(period), Num(MAX_TICKS_PER_CALL as f64 * period)
             )));
         }
