@@ -50,8 +50,13 @@ fn overview(model: &str) -> &'static str {
             controller uses these estimates. <code>law</code> selects plain CTC, CTC with the traditional ESO \
             compensator (Appendix A), or the paper's proposed compensator (eq. 16). The torque <code>tau</code> \
             depends directly on the input <code>q</code>: set <code>q</code>, then read <code>tau</code>, then step. \
-            Each <code>fmi2DoStep</code> advances the observer by one forward-Euler step with that <code>q</code> and \
-            <code>tau</code>, as the paper's 1 kHz digital controller does. Beyond the paper (defaults keep it): \
+            It is a sampled controller with its own period <code>sample_period</code> (1 ms, the paper's 1 kHz): any \
+            <code>fmi2DoStep</code> runs the ticks in its interval, one forward-Euler step of the observer each, with \
+            <code>q</code> and <code>tau</code> held; between ticks the last command is held. Until the first step the \
+            observer's position estimate follows the <code>q</code> set last, so set <code>q</code> before stepping. \
+            Masters that hand over inputs after stepping (Jacobi, e.g. libcosim) should set <code>input_delay</code> = 1: \
+            the controller then compensates the one-sample delay. Selectors are Integers (codes in their \
+            descriptions). Beyond the paper (defaults keep it): \
             bandwidth forms of the observer and tracking gains (<code>observer_form</code>, <code>omega_o</code>, \
             <code>gain_form</code>, <code>omega_c</code>), a low-pass on the proposed law's innovation term \
             (<code>tau_f</code>), torque limits with the observer fed the clipped torque (<code>saturate</code>, \
