@@ -1,7 +1,10 @@
 //! `cargo run --release --bin package`: writes target/fmu/ArmController.fmu and
 //! target/fmu/ArmPlant.fmu, each holding its modelDescription.xml, the shared library under
 //! binaries/linux64/<modelIdentifier>.so and documentation/index.html; the controller also
-//! carries the tuning presets under resources/presets/.
+//! carries the tuning presets under resources/presets/. Then the closed loop of both as an SSP
+//! 1.0 system, target/ssp/ArmLoop.ssp (see ssp.rs).
+
+mod ssp;
 
 use ftc_fmu::models::closed_loop::ArmClosedLoop;
 use ftc_fmu::models::controller::ArmController;
@@ -47,8 +50,13 @@ fn overview(model: &str) -> &'static str {
             controller uses these estimates. <code>law</code> selects plain CTC, CTC with the traditional ESO \
             compensator (Appendix A), or the paper's proposed compensator (eq. 16). The torque <code>tau</code> \
             depends directly on the input <code>q</code>: set <code>q</code>, then read <code>tau</code>, then step. \
-            Each <code>fmi2DoStep</code> advances the observer by one forward-Euler step with that <code>q</code> and \
-            <code>tau</code>, as the paper's 1 kHz digital controller does. Beyond the paper (defaults keep it): \
+            It is a sampled controller with its own period <code>sample_period</code> (1 ms, the paper's 1 kHz): any \
+            <code>fmi2DoStep</code> runs the ticks in its interval, one forward-Euler step of the observer each, with \
+            <code>q</code> and <code>tau</code> held; between ticks the last command is held. Until the first step the \
+            observer's position estimate follows the <code>q</code> set last, so set <code>q</code> before stepping. \
+            Masters that hand over inputs after stepping (Jacobi, e.g. libcosim) should set <code>input_delay</code> = 1: \
+            the controller then compensates the one-sample delay. Selectors are Integers (codes in their \
+            descriptions). Beyond the paper (defaults keep it): \
             bandwidth forms of the observer and tracking gains (<code>observer_form</code>, <code>omega_o</code>, \
             <code>gain_form</code>, <code>omega_c</code>), a low-pass on the proposed law's innovation term \
             (<code>tau_f</code>), torque limits with the observer fed the clipped torque (<code>saturate</code>, \
@@ -170,5 +178,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let bench_dir = out_dir.join("bench");
     std::fs::create_dir_all(&bench_dir)?;
     println!("wrote {}", write_fmu(PassThrough::DESCRIPTION, &library, &bench_dir, &[])?.display());
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    match ssp::write(&out_dir, &root.join("presets"), &root.join("target").join("ssp")) {
+        Ok(path) => println!("wrote {}", path.display()),
+        Err(e) => {
+            eprintln!("package: could not write the SSP target/ssp/{}.ssp: {e}", ssp::SYSTEM);
+            std::process::exit(1);
+        }
+    }
     Ok(())
 }
