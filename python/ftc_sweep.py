@@ -199,16 +199,23 @@ def _fmt_list(values) -> str:
     return "{" + shown + (f", … ({len(values)} values)" if len(values) > 8 else "") + "}"
 
 
-def _key(*parts) -> str:
+class _Key(str):
+    """A key path already written out, e.g. grid."plant.m2"[1]: joined as it is."""
+
+
+def _key(*parts) -> _Key:
+    """The TOML path of a key: _key("grid", "plant.m2", 1) -> grid."plant.m2"[1]."""
     out = ""
     for p in parts:
-        if isinstance(p, int):
+        if isinstance(p, _Key):
+            out += ("." if out and p and not p.startswith("[") else "") + p
+        elif isinstance(p, int):
             out += f"[{p}]"
         else:
             p = str(p)
             bare = p.replace("_", "").replace("-", "").isalnum()
             out += ("." if out else "") + (p if bare else json.dumps(p))
-    return out
+    return _Key(out)
 
 
 def _typename(value) -> str:
@@ -870,10 +877,11 @@ def run_batch(shas: dict, runs: list) -> dict:
         if sha not in _SHIPPED:
             raise RuntimeError(f"the FMU {role} ({sha[:12]}) was not shipped to this worker (ShipFMUs plugin missing)")
         paths[role] = _SHIPPED[sha]
-    t0 = time.perf_counter()
+    t0, cpu0, thread0 = time.perf_counter(), time.process_time(), time.thread_time()
     rows = []
     for run in runs:
         rows.append(run_one(run, paths))
+    cpu, thread = time.process_time() - cpu0, time.thread_time() - thread0
     try:
         from distributed import get_worker
         address = get_worker().address
@@ -883,7 +891,7 @@ def run_batch(shas: dict, runs: list) -> dict:
     for row in rows:
         row["worker"] = f"{address} pid {pid}"
     return {"rows": rows, "worker": address, "pid": pid, "rss": psutil.Process().memory_info().rss,
-            "seconds": time.perf_counter() - t0}
+            "seconds": time.perf_counter() - t0, "cpu": cpu, "task_cpu": thread}
 
 
 class ShipFMUs(WorkerPlugin):
@@ -906,6 +914,13 @@ class ShipFMUs(WorkerPlugin):
                 tmp.write_bytes(data)
                 os.replace(tmp, target)
             _SHIPPED[sha] = str(target)
+        # Dask's statistical profiler samples the running task's stack every 10 ms; against a task
+        # that spends its time in one long C call it costs the worker as much CPU again (measured:
+        # 35 runs/s with it, 61 without, on 2 cores). Stopped for the worker's lifetime.
+        for name in ("profile", "profile-cycle"):
+            pc = worker.periodic_callbacks.pop(name, None)
+            if pc is not None:
+                pc.stop()
         if self.ignore_sigint and threading.current_thread() is threading.main_thread():
             # A local worker shares the terminal's process group: Ctrl-C is the client's to handle.
             signal.signal(signal.SIGINT, signal.SIG_IGN)
@@ -1099,11 +1114,16 @@ def connect(scheduler: str | None, workers: int | None, timeout: float, worker_t
     return client, None
 
 
-def prepare_out(out: Path, resume: bool, overwrite: bool) -> None:
+def check_out(out: Path, resume: bool, overwrite: bool) -> None:
     parts = out / "runs.parquet"
     has = parts.is_dir() and any(parts.glob("part-*.parquet"))
     if has and not (resume or overwrite):
         raise SweepError(f"{out} already holds runs: --resume to run only the missing ones, --overwrite to start over")
+
+
+def prepare_out(out: Path, resume: bool, overwrite: bool) -> None:
+    parts = out / "runs.parquet"
+    check_out(out, resume, overwrite)
     if overwrite and out.exists():
         shutil.rmtree(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -1125,6 +1145,9 @@ def run_sweep(spec: Spec, out: Path | None = None, *, resume: bool = False, over
     from distributed import as_completed
     from distributed.scheduler import KilledWorker
     out = Path(out or RESULTS / spec.name)
+    check_out(out, resume, overwrite)
+    if scheduler is not None:
+        probe(scheduler, connect_timeout)  # before anything is written
     prepare_out(out, resume, overwrite)
     folder = out / "runs.parquet"
     have = done_ids(folder) if folder.is_dir() else set()
@@ -1204,7 +1227,7 @@ def run_sweep(spec: Spec, out: Path | None = None, *, resume: bool = False, over
                         continue
                     rows = [full_row(r, spec, {"status": "lost" if isinstance(exc, KilledWorker) else "exception",
                                                "message": f"{type(exc).__name__}: {exc}"}) for r in runs]
-                    res = {"worker": "", "pid": None, "rss": None, "seconds": None}
+                    res = {"worker": "", "pid": None, "rss": None, "seconds": None, "cpu": None, "task_cpu": None}
                 else:
                     res = f.result()
                     rows = [full_row(by_id[r["run_id"]], spec, r) for r in res["rows"]]
@@ -1214,7 +1237,8 @@ def run_sweep(spec: Spec, out: Path | None = None, *, resume: bool = False, over
                 failed += n_failed
                 done += len(rows)
                 batches_log.write(json.dumps({"t": time.time(), "runs": len(rows), "worker": res["worker"],
-                                             "pid": res["pid"], "rss": res["rss"], "seconds": res["seconds"]}) + "\n")
+                                             "pid": res["pid"], "rss": res["rss"], "seconds": res["seconds"],
+                                             "cpu": res["cpu"], "task_cpu": res["task_cpu"]}) + "\n")
                 if len(buffer) >= flush_rows or time.perf_counter() - last_flush > flush_seconds:
                     parts.write(buffer)
                     buffer, last_flush = [], time.perf_counter()
