@@ -1,5 +1,6 @@
 """Writes bench/RESULTS.md from one run: criterion's medians (target/criterion), the integrator
-study (stdin of --study), the memory test's report and bench/closed_loop.py's timings."""
+study (stdin of --study), the memory test's report, bench/closed_loop.py's timings and
+bench/sweep.py's sweep throughput."""
 
 from __future__ import annotations
 
@@ -36,6 +37,7 @@ def main():
     p.add_argument("--study", type=Path, required=True)
     p.add_argument("--memory", type=Path, required=True)
     p.add_argument("--loop", type=Path, required=True)
+    p.add_argument("--sweep", type=Path, help="bench/sweep.py's results (JSON)")
     a = p.parse_args()
 
     c_core, c_fmu = median_ns("controller", "core_step"), median_ns("controller", "fmu_cycle")
@@ -107,6 +109,9 @@ def main():
         "1e-9 rad against scipy's DOP853 at rtol 1e-12 (tests/python/test_plant_accuracy.py).",
         "",
     ]
+    if a.sweep:
+        import sweep as sweep_bench
+        lines.append(sweep_bench.section(json.loads(a.sweep.read_text())))
     (ROOT / "bench" / "RESULTS.md").write_text("\n".join(lines))
     print("\n".join(lines))
 

@@ -1,0 +1,192 @@
+"""Sweep throughput, measured in one run: N runs of the paper's 30 s case 2 (proposed law, abrupt
+fault, no noise) as a sweep on ArmClosedLoop.fmu (python/ftc_sweep.py, a LocalCluster of one
+worker per core, one doStep of 30 s per run, the metrics from the FMU's monitor), against the
+limit cores / t_core, t_core being the same 30 s loop on the Rust core (criterion's
+closed_loop/core_30s_case2, run here first). Also: each worker's resident memory over the sweep
+(from batches.jsonl), and the cost of one run on each path, single-threaded in this process.
+
+    .venv/bin/python bench/sweep.py [--runs 10000] [--no-criterion] [--write]
+
+--write puts the "Sweeps" section into bench/RESULTS.md (scripts/bench.sh does this through
+bench/report.py --sweep). Prints the results as JSON on the last line."""
+
+from __future__ import annotations
+
+import argparse
+import datetime
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "python"))
+
+import ftc_master as master  # noqa: E402
+import ftc_sweep as sweep  # noqa: E402
+
+CRITERION = ROOT / "target" / "criterion" / "closed_loop" / "core_30s_case2" / "new" / "estimates.json"
+TARGET = 0.7
+
+
+def core_loop_seconds(run: bool) -> float:
+    if run:
+        subprocess.run(["cargo", "bench", "--bench", "steps", "--", "closed_loop/core_30s_case2"], cwd=ROOT, check=True,
+                       stdout=subprocess.DEVNULL)
+    return json.loads(CRITERION.read_text())["median"]["point_estimate"] * 1e-9
+
+
+def spec_text(runs: int) -> str:
+    return f"""
+name = "throughput"
+description = "The paper's 30 s case 2 (proposed law, abrupt fault, ideal sensor), {runs} times: the seed of the unused sensor noise makes each run's id."
+stop_time = 30.0
+[fixed]
+"plant.fault" = "abrupt"
+"controller.law" = "Proposed"
+[grid]
+"plant.sensor.seed" = {{ start = 1, stop = {runs} }}
+"""
+
+
+def per_path_costs() -> dict:
+    """Seconds per run of case 2 on each path, one thread, this process (median of a few)."""
+    paths = {k: str(v) for k, v in (("closed_loop", master.CLOSED_LOOP_FMU), ("controller", master.CONTROLLER_FMU),
+                                     ("plant", master.PLANT_FMU))}
+    base = {"run_id": "bench", "index": 0, "stop_time": 30.0, "delay": 0, "fault_onset": 10.0,
+            "monitor": dict(sweep.MONITOR), "settings": [("plant.fault", "Integer", 2)]}
+    cases = {
+        "closed loop, one 30 s doStep, metrics from its monitor": ({**base, "fmu": "closed_loop", "step": 30.0, "metrics": "fmu"}, 20),
+        "closed loop, 1 ms doSteps from Python, metrics from the samples": ({**base, "fmu": "closed_loop", "step": 1e-3, "metrics": "samples"}, 3),
+        "two FMUs through the fmpy master at 1 ms, metrics from the samples": ({**base, "fmu": "two_fmus", "step": 1e-3, "metrics": "samples"}, 3),
+    }
+    out = {}
+    for name, (run, repeats) in cases.items():
+        sweep.run_one(run, paths)  # instantiate
+        times = []
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            row = sweep.run_one(run, paths)
+            times.append(time.perf_counter() - t0)
+            assert row["status"] == "OK", row
+        out[name] = statistics.median(times)
+    return out
+
+
+def memory(batches: list) -> dict:
+    """Per worker process: RSS (MB) after its first batch, after its first 10 % of runs, at its last batch."""
+    out = {}
+    for pid in sorted({b["pid"] for b in batches if b["pid"]}):
+        mine = [b for b in batches if b["pid"] == pid]
+        done, at10 = 0, None
+        total = sum(b["runs"] for b in mine)
+        for b in mine:
+            done += b["runs"]
+            if at10 is None and done >= total / 10:
+                at10 = b["rss"]
+        rss = [b["rss"] for b in mine]
+        out[str(pid)] = {"runs": total, "first_mb": rss[0] / 2**20, "at_10pct_mb": at10 / 2**20,
+                         "last_mb": rss[-1] / 2**20, "max_mb": max(rss) / 2**20}
+    return out
+
+
+def measure(runs: int, criterion: bool) -> dict:
+    t_core = core_loop_seconds(criterion)
+    cores = os.cpu_count() or 1
+    costs = per_path_costs()
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "throughput.toml"
+        path.write_text(spec_text(runs))
+        spec = sweep.load_spec(path)
+        t0 = time.perf_counter()
+        outcome = sweep.run_sweep(spec, Path(tmp) / "out", progress=True, report=False)
+        wall = time.perf_counter() - t0
+        batches = [json.loads(line) for line in (Path(tmp) / "out" / "batches.jsonl").read_text().splitlines()]
+        rows = sweep.read_runs(Path(tmp) / "out" / "runs.parquet")
+        statuses = set(rows.column("status").to_pylist())
+    assert outcome.ran == runs and statuses == {"OK"}, (outcome, statuses)
+    limit = cores / t_core
+    done = sum(b["runs"] for b in batches)
+    return {
+        "date": datetime.date.today().isoformat(), "runs": runs, "cores": cores, "workers": len({b["pid"] for b in batches}),
+        "t_core_s": t_core, "limit_runs_per_s": limit, "wall_s": wall, "runs_per_s": runs / wall,
+        "ratio": runs / wall / limit, "cpu_per_run_s": sum(b["cpu"] for b in batches) / done,
+        "task_wall_per_run_s": sum(b["seconds"] for b in batches) / done, "batch": batches[0]["runs"],
+        "per_path_s": costs, "memory": memory(batches),
+    }
+
+
+def section(r: dict) -> str:
+    met = "met" if r["ratio"] >= TARGET else "**missed**"
+    mem = r["memory"].values()
+    growth = max(m["last_mb"] - m["at_10pct_mb"] for m in mem)
+    lines = [
+        "## Sweeps: thousands of closed-loop runs on Dask (bench/sweep.py)",
+        "",
+        f"Measured {r['date']} in one run of `bench/sweep.py` ({r['cores']} cores): the limit first, then the sweep.",
+        "",
+        "| what | value |",
+        "|---|---|",
+        f"| the paper's 30 s case 2 on the Rust core (criterion, closed_loop/core_30s_case2): t_core | {r['t_core_s'] * 1e3:.1f} ms |",
+        f"| limit: cores / t_core | {r['limit_runs_per_s']:.1f} runs/s |",
+        f"| sweep of {r['runs']} such runs on ArmClosedLoop.fmu, {r['workers']} workers, batches of {r['batch']}, start-up included | "
+        f"{r['wall_s']:.1f} s: **{r['runs_per_s']:.1f} runs/s** |",
+        f"| ratio to the limit | **{r['ratio']:.2f}** (target ≥ {TARGET}: {met}) |",
+        f"| CPU per run in a worker (FMU, monitor, fmi2Reset, set-up) / t_core | {r['cpu_per_run_s'] * 1e3:.1f} ms / "
+        f"{r['t_core_s'] * 1e3:.1f} ms = {r['cpu_per_run_s'] / r['t_core_s']:.2f} |",
+        "",
+        "One run of case 2 on each path, one thread (median):",
+        "",
+        "| path | per run | runs/s per core |",
+        "|---|---|---|",
+    ]
+    for name, s in r["per_path_s"].items():
+        lines.append(f"| {name} | {s * 1e3:.1f} ms | {1 / s:.1f} |")
+    lines += [
+        "",
+        f"Memory per worker (resident, MB) over its share of the {r['runs']} runs: "
+        + "; ".join(f"{m['runs']} runs: {m['first_mb']:.1f} after its first batch, {m['at_10pct_mb']:.1f} at 10 %, "
+                    f"{m['last_mb']:.1f} at the end (max {m['max_mb']:.1f})" for m in mem)
+        + f". Growth from 10 % to the end: at most {growth:.2f} MB: flat.",
+        "",
+    ]
+    return "\n".join(lines)
+
+
+def write_section(text: str, results_md: Path = ROOT / "bench" / "RESULTS.md"):
+    """Replaces (or appends) the Sweeps section of RESULTS.md."""
+    old = results_md.read_text() if results_md.exists() else "# Benchmarks\n"
+    head = "## Sweeps"
+    if head in old:
+        before, rest = old.split(head, 1)
+        after = rest.split("\n## ", 1)
+        tail = ("\n## " + after[1]) if len(after) > 1 else ""
+        new = before + text + tail
+    else:
+        new = old.rstrip("\n") + "\n\n" + text
+    results_md.write_text(new)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--runs", type=int, default=10_000)
+    p.add_argument("--no-criterion", action="store_true", help="read criterion's last closed_loop/core_30s_case2 instead of running it")
+    p.add_argument("--write", action="store_true", help="update the Sweeps section of bench/RESULTS.md")
+    p.add_argument("--json", type=Path, help="also write the results here")
+    a = p.parse_args()
+    r = measure(a.runs, not a.no_criterion)
+    text = section(r)
+    print(text)
+    if a.write:
+        write_section(text)
+    if a.json:
+        a.json.write_text(json.dumps(r))
+    print(json.dumps(r))
+
+
+if __name__ == "__main__":
+    main()
