@@ -462,6 +462,7 @@ def load_spec(file: Path | str, fmus: dict | None = None) -> Spec:
         raise SpecError(file, "scenario", "scenarios are an array of tables: [[scenario]] ...")
     scenarios, runs, ids = [], [], {}
     varied: dict = {}
+    presets: dict = {}  # name -> the preset's controller values
     for si, st in enumerate(scenario_tables):
         base = _key("scenario", si) if "scenario" in data else ""
         k = lambda *p: _key(base, *p) if base else _key(*p)  # noqa: E731
@@ -530,8 +531,10 @@ def load_spec(file: Path | str, fmus: dict | None = None) -> Spec:
                 delay = all_set.get("master.delay", 0)
                 settings = {}
                 if preset:
-                    for pn, pv in master.load_preset(_preset_path(file, "preset", preset), fmus.get("controller", master.CONTROLLER_FMU)).items():
-                        settings[f"controller.{pn}"] = pv
+                    if preset not in presets:
+                        presets[preset] = master.load_preset(_preset_path(file, "preset", preset),
+                                                             fmus.get("controller", master.CONTROLLER_FMU))
+                    settings.update({f"controller.{pn}": pv for pn, pv in presets[preset].items()})
                 settings.update({n: v for n, v in all_set.items() if n not in PSEUDO})
                 run_step = step if step is not None else float(settings.get("controller.sample_period",
                                                                             variables["controller.sample_period"].start))
@@ -1081,12 +1084,15 @@ def probe(address: str, timeout: float) -> dict:
         finally:
             comm.abort()
 
+    silent = f"the Dask scheduler at {address} does not answer within {timeout:g} s (is it running, and is this its address?)"
     try:
         identity = asyncio.run(asyncio.wait_for(ask(), timeout))
     except asyncio.TimeoutError:
-        raise SweepError(f"the Dask scheduler at {address} does not answer: no reply within {timeout:g} s (is it running, and is this its address?)") from None
-    except (OSError, ValueError, TypeError) as e:
-        raise SweepError(f"cannot reach the Dask scheduler at {address} within {timeout:g} s: {e}") from None
+        raise SweepError(silent) from None
+    except OSError as e:  # refused until the timeout, reset, unreachable
+        raise SweepError(f"{silent}: {e}") from None
+    except (ValueError, TypeError) as e:
+        raise SweepError(f"{address!r} is not a Dask scheduler address: {e}") from None
     if not isinstance(identity, dict) or identity.get("type") != "Scheduler":
         raise SweepError(f"{address} answers, but is not a Dask scheduler ({str(identity)[:200]})")
     return identity
@@ -1182,7 +1188,7 @@ def run_sweep(spec: Spec, out: Path | None = None, *, resume: bool = False, over
 
         if threading.current_thread() is threading.main_thread():
             signal.signal(signal.SIGTERM, terminate)
-        futures = []
+        futures, batches_log = [], None
         buffer, last_flush = [], time.perf_counter()
         bar = Progress(len(spec.runs), skipped, enabled=progress)
         done = skipped
@@ -1215,6 +1221,8 @@ def run_sweep(spec: Spec, out: Path | None = None, *, resume: bool = False, over
             batches_log = open(out / "batches.jsonl", "a")
             for f in pending:
                 runs = runs_of.pop(f.key)
+                if f.status == "cancelled":
+                    raise SweepError(f"Dask cancelled a batch ({f.key}): the scheduler or the connection to it is gone")
                 if f.status == "error":
                     exc = f.exception()
                     if isinstance(exc, KilledWorker) and len(runs) > 1:
@@ -1244,14 +1252,12 @@ def run_sweep(spec: Spec, out: Path | None = None, *, resume: bool = False, over
                     buffer, last_flush = [], time.perf_counter()
                     batches_log.flush()
                 bar.update(done, n_failed)
-            parts.write(buffer)
-            buffer = []
-            batches_log.close()
         except KeyboardInterrupt:
             interrupted = True
-            parts.write(buffer)
-            buffer = []
         finally:
+            parts.write(buffer)  # what finished before an interruption or an error is kept
+            if batches_log is not None:
+                batches_log.close()
             bar.close()
             if threading.current_thread() is threading.main_thread():
                 signal.signal(signal.SIGTERM, previous_term)
@@ -1278,8 +1284,16 @@ def run_sweep(spec: Spec, out: Path | None = None, *, resume: bool = False, over
         import sweep_report
         (out / "session.json").write_text(json.dumps({"ran": parts.written, "seconds": seconds, "rate": outcome.rate}))
         written = sweep_report.write(spec, out)
-        echo("wrote " + ", ".join(str(p.relative_to(out.parent.parent) if out.parent.parent in p.parents else p) for p in written))
+        echo("wrote " + ", ".join(_shown(p) for p in written))
     return outcome
+
+
+def _shown(path: Path) -> str:
+    """A path relative to the working directory when it is below it."""
+    try:
+        return str(path.resolve().relative_to(Path.cwd()))
+    except ValueError:
+        return str(path)
 
 
 def main(argv=None) -> int:

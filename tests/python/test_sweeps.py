@@ -361,8 +361,8 @@ def test_a_scheduler_that_does_not_answer_is_a_clear_error_within_seconds(tmp_pa
     with socket.socket() as silent:  # accepts connections, never says a word
         silent.bind(("127.0.0.1", 0))
         silent.listen(8)
-        cases = ((f"tcp://127.0.0.1:{silent.getsockname()[1]}", [], "the Dask scheduler at {} does not answer: no reply within 5 s"),
-                 (f"tcp://127.0.0.1:{free_port()}", ["--timeout", "2"], "cannot reach the Dask scheduler at {} within 2 s"))
+        cases = ((f"tcp://127.0.0.1:{silent.getsockname()[1]}", [], "the Dask scheduler at {} does not answer within 5 s"),
+                 (f"tcp://127.0.0.1:{free_port()}", ["--timeout", "2"], "the Dask scheduler at {} does not answer within 2 s"))
         for address, timeout, message in cases:  # a silent listener, then nobody listening
             t0 = time.monotonic()
             r = subprocess.run(SWEEP + [str(path), "--out", str(tmp_path / "out"), "--scheduler", address, *timeout],
