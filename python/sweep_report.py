@@ -273,9 +273,12 @@ def plot_heatmap(spec, rows, path: Path) -> bool:
     a, b = _array(rows, names[0]), _array(rows, names[1])
     v = _array(rows, metric)
     ok = np.array([s in OK for s in rows["status"]]) & np.isfinite(v)
-    ia, la = _cells(a)
-    ib, lb = _cells(b)
+    # Bins for drawn values: about two distinct points of a law in a cell.
     lawcol = np.array(rows["law"])
+    points = max(len({(x, y) for x, y in zip(a[ok & (lawcol == law)], b[ok & (lawcol == law)])}) for law in set(rows["law"]))
+    bins = int(np.clip(round(math.sqrt(points / 2)), 3, 12))
+    ia, la = _cells(a, bins)
+    ib, lb = _cells(b, bins)
     laws = [l for l in LAW_ORDER if l in set(rows["law"])]
     fig, axes = plt.subplots(1, len(laws), figsize=(4.6 * len(laws), 4.2), squeeze=False)
     for ax, law in zip(axes[0], laws):

@@ -283,14 +283,15 @@ def test_a_killed_sweep_leaves_whole_parts_and_no_processes_and_resumes(tmp_path
 def test_a_worker_killed_by_its_pid_is_replaced_and_its_batch_rerun(tmp_path, procs):
     from distributed import Client
     batch = 12
-    path = spec_file(tmp_path, CASE2.format(name="killworker", batch=batch, count=80))
+    path = spec_file(tmp_path, CASE2.format(name="killworker", batch=batch, count=120))
     spec = sweep.load_spec(path)
     out = tmp_path / "out"
     p = spawn(procs, SWEEP + [str(path), "--out", str(out), "--no-progress"])
-    wait_for(lambda: (out / "batches.jsonl").exists() and (out / "batches.jsonl").read_text().strip(), 120,
-             "the first batch", p)
+    wait_for(lambda: (out / "cluster.json").exists(), 120, "the cluster", p)
     cluster = json.loads((out / "cluster.json").read_text())
     with Client(cluster["scheduler"], timeout=10) as client:
+        wait_for(lambda: (out / "batches.jsonl").exists() and (out / "batches.jsonl").read_text().strip(), 120,
+                 "the first batch", p)
         busy = {}
         wait_for(lambda: busy.update({w: k for w, k in client.processing().items() if k}) or busy, 30,
                  "a worker with a batch in hand", p)
