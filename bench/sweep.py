@@ -31,6 +31,7 @@ import ftc_sweep as sweep  # noqa: E402
 
 CRITERION = ROOT / "target" / "criterion" / "closed_loop" / "core_30s_case2" / "new" / "estimates.json"
 TARGET = 0.7
+FAST = "closed loop, one 30 s doStep, metrics from its monitor"
 
 
 def core_loop_seconds(run: bool) -> float:
@@ -60,7 +61,7 @@ def per_path_costs() -> dict:
     base = {"run_id": "bench", "index": 0, "stop_time": 30.0, "delay": 0, "fault_onset": 10.0,
             "monitor": dict(sweep.MONITOR), "settings": [("plant.fault", "Integer", 2)]}
     cases = {
-        "closed loop, one 30 s doStep, metrics from its monitor": ({**base, "fmu": "closed_loop", "step": 30.0, "metrics": "fmu"}, 20),
+        FAST: ({**base, "fmu": "closed_loop", "step": 30.0, "metrics": "fmu"}, 20),
         "closed loop, 1 ms doSteps from Python, metrics from the samples": ({**base, "fmu": "closed_loop", "step": 1e-3, "metrics": "samples"}, 3),
         "two FMUs through the fmpy master at 1 ms, metrics from the samples": ({**base, "fmu": "two_fmus", "step": 1e-3, "metrics": "samples"}, 3),
     }
@@ -78,33 +79,64 @@ def per_path_costs() -> dict:
 
 
 def memory(batches: list) -> dict:
-    """Per worker process: RSS (MB) after its first batch, after its first 10 % of runs, at its last batch."""
+    """Per worker process: RSS (MB) after its first batch, after each further tenth of its runs, and the max."""
     out = {}
     for pid in sorted({b["pid"] for b in batches if b["pid"]}):
         mine = [b for b in batches if b["pid"] == pid]
-        done, at10 = 0, None
         total = sum(b["runs"] for b in mine)
+        done, tenths = 0, []
         for b in mine:
             done += b["runs"]
-            if at10 is None and done >= total / 10:
-                at10 = b["rss"]
+            while len(tenths) < 10 and done >= total * (len(tenths) + 1) / 10:
+                tenths.append(b["rss"] / 2**20)
         rss = [b["rss"] for b in mine]
-        out[str(pid)] = {"runs": total, "first_mb": rss[0] / 2**20, "at_10pct_mb": at10 / 2**20,
+        out[str(pid)] = {"runs": total, "first_mb": rss[0] / 2**20, "tenths_mb": tenths, "at_10pct_mb": tenths[0],
                          "last_mb": rss[-1] / 2**20, "max_mb": max(rss) / 2**20}
     return out
 
 
-def measure(runs: int, criterion: bool) -> dict:
-    t_core = core_loop_seconds(criterion)
+def busy_jiffies() -> tuple[int, int]:
+    """(busy, all) CPU jiffies of the whole machine so far."""
+    fields = [int(x) for x in Path("/proc/stat").read_text().splitlines()[0].split()[1:]]
+    idle = fields[3] + fields[4]
+    return sum(fields[:8]) - idle, sum(fields[:8])
+
+
+def own_cpu_seconds() -> float:
+    """CPU seconds of this process and its reaped children (the LocalCluster's workers)."""
+    import psutil
+    t = psutil.Process().cpu_times()
+    return t.user + t.system + t.children_user + t.children_system
+
+
+def wait_for_quiet(limit: float = 0.5, patience: float = 600.0) -> float:
+    """Waits (at most `patience` s) until the 1-minute load average is below `limit`; returns it."""
+    end = time.monotonic() + patience
+    while (load := os.getloadavg()[0]) >= limit and time.monotonic() < end:
+        time.sleep(5)
+    return load
+
+
+def measure(runs: int, criterion: bool, quiet: bool = True) -> dict:
     cores = os.cpu_count() or 1
+    if criterion:
+        core_loop_seconds(True)  # builds the bench profile first, which takes both cores for a while
+    load = wait_for_quiet() if quiet else os.getloadavg()[0]
+    t_core = core_loop_seconds(criterion)
     costs = per_path_costs()
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "throughput.toml"
         path.write_text(spec_text(runs))
         spec = sweep.load_spec(path)
+        busy0, all0 = busy_jiffies()
+        own0 = own_cpu_seconds()
         t0 = time.perf_counter()
         outcome = sweep.run_sweep(spec, Path(tmp) / "out", progress=True, report=False)
         wall = time.perf_counter() - t0
+        busy1, all1 = busy_jiffies()
+        tick = os.sysconf("SC_CLK_TCK")
+        machine_busy = (busy1 - busy0) / tick
+        others = max(0.0, machine_busy - (own_cpu_seconds() - own0))
         batches = [json.loads(line) for line in (Path(tmp) / "out" / "batches.jsonl").read_text().splitlines()]
         rows = sweep.read_runs(Path(tmp) / "out" / "runs.parquet")
         statuses = set(rows.column("status").to_pylist())
@@ -116,7 +148,8 @@ def measure(runs: int, criterion: bool) -> dict:
         "t_core_s": t_core, "limit_runs_per_s": limit, "wall_s": wall, "runs_per_s": runs / wall,
         "ratio": runs / wall / limit, "cpu_per_run_s": sum(b["cpu"] for b in batches) / done,
         "task_wall_per_run_s": sum(b["seconds"] for b in batches) / done, "batch": batches[0]["runs"],
-        "per_path_s": costs, "memory": memory(batches),
+        "per_path_s": costs, "memory": memory(batches), "load_before": load,
+        "others_cpu_share": others / (wall * cores), "machine_busy_share": machine_busy / (wall * cores),
     }
 
 
@@ -138,6 +171,13 @@ def section(r: dict) -> str:
         f"| ratio to the limit | **{r['ratio']:.2f}** (target ≥ {TARGET}: {met}) |",
         f"| CPU per run in a worker (FMU, monitor, fmi2Reset, set-up) / t_core | {r['cpu_per_run_s'] * 1e3:.1f} ms / "
         f"{r['t_core_s'] * 1e3:.1f} ms = {r['cpu_per_run_s'] / r['t_core_s']:.2f} |",
+        f"| the machine's CPU in use during the sweep; of it, other processes' | {100 * r['machine_busy_share']:.0f} %; "
+        f"{100 * r['others_cpu_share']:.1f} % (load average {r['load_before']:.2f} before) |",
+        "",
+        "The sweep's own overhead is small: each worker spends "
+        f"{r['cpu_per_run_s'] * 1e3:.1f} ms of CPU a run against {r['task_wall_per_run_s'] * 1e3:.1f} ms of wall time in its "
+        "batches; the rest of the gap to the limit is the closed-loop FMU's own cost over the core "
+        f"({r['per_path_s'][FAST] * 1e3:.1f} ms a run, one thread, against t_core).",
         "",
         "One run of case 2 on each path, one thread (median):",
         "",
@@ -148,10 +188,11 @@ def section(r: dict) -> str:
         lines.append(f"| {name} | {s * 1e3:.1f} ms | {1 / s:.1f} |")
     lines += [
         "",
-        f"Memory per worker (resident, MB) over its share of the {r['runs']} runs: "
-        + "; ".join(f"{m['runs']} runs: {m['first_mb']:.1f} after its first batch, {m['at_10pct_mb']:.1f} at 10 %, "
-                    f"{m['last_mb']:.1f} at the end (max {m['max_mb']:.1f})" for m in mem)
-        + f". Growth from 10 % to the end: at most {growth:.2f} MB: flat.",
+        f"Memory per worker (resident, MB) over its share of the {r['runs']} runs, after its first batch and then "
+        "after each tenth of its runs: "
+        + "; ".join(f"{m['runs']} runs: {m['first_mb']:.1f} | " + " ".join(f"{x:.1f}" for x in m["tenths_mb"])
+                    for m in mem)
+        + f". From the first tenth to the end: at most {growth:+.2f} MB ({growth * 2**20 / max(m['runs'] for m in mem):.0f} bytes a run).",
         "",
     ]
     return "\n".join(lines)
@@ -177,8 +218,9 @@ def main():
     p.add_argument("--no-criterion", action="store_true", help="read criterion's last closed_loop/core_30s_case2 instead of running it")
     p.add_argument("--write", action="store_true", help="update the Sweeps section of bench/RESULTS.md")
     p.add_argument("--json", type=Path, help="also write the results here")
+    p.add_argument("--no-wait", action="store_true", help="do not wait (up to 10 min) for a load average below 0.5 first")
     a = p.parse_args()
-    r = measure(a.runs, not a.no_criterion)
+    r = measure(a.runs, not a.no_criterion, quiet=not a.no_wait)
     text = section(r)
     print(text)
     if a.write:
