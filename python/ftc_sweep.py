@@ -536,8 +536,11 @@ def load_spec(file: Path | str, fmus: dict | None = None) -> Spec:
                                                              fmus.get("controller", master.CONTROLLER_FMU))
                     settings.update({f"controller.{pn}": pv for pn, pv in presets[preset].items()})
                 settings.update({n: v for n, v in all_set.items() if n not in PSEUDO})
-                run_step = step if step is not None else float(settings.get("controller.sample_period",
-                                                                            variables["controller.sample_period"].start))
+                period = float(settings.get("controller.sample_period", variables["controller.sample_period"].start))
+                run_step = step if step is not None else period
+                if metrics == "samples" and abs(run_step - period) > 1e-12 * period:
+                    raise SpecError(file, k("step"), f"metrics from the samples need a sample at every tick: step = "
+                                                     f"{period:g} s (controller.sample_period), not {run_step:g}")
                 rid = _run_id(sname, path, stop_time, run_step, metrics, monitor, delay, preset, settings)
                 if rid in ids:
                     raise SpecError(file, base or "grid", f"two runs are the same (run {ids[rid]} and run {len(runs)}): {chosen}")

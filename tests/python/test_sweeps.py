@@ -139,6 +139,7 @@ GOOD = '[fixed]\n"plant.fault" = 2\n[grid]\n"controller.law" = ["CTC", "Proposed
     ('[fixed]\n"plant.q[1]" = 0.1\n', 'fixed."plant.q[1]"', "plant.q[1] is an output, not a parameter"),
     ('[fixed]\n"master.delay" = 1\n', 'fixed."master.delay"', 'it needs fmu = "two_fmus"'),
     ('stop_tme = 3.0\n', "stop_tme", "unknown key"),
+    ('fmu = "two_fmus"\nstep = 0.01\n', "step", "metrics from the samples need a sample at every tick: step = 0.001 s"),
     ('[fixed]\npreset = "loud"\n', "fixed.preset", "no preset 'loud'"),
     ('[grid\n', "", "not valid TOML"),
 ])
