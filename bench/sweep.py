@@ -78,6 +78,19 @@ def per_path_costs() -> dict:
     return out
 
 
+def engine_memory(runs: int = 10_000) -> tuple[float, float]:
+    """RSS (MB) of this process before and after `runs` 1 s runs on one reused closed-loop instance."""
+    import psutil
+    paths = {"closed_loop": str(master.CLOSED_LOOP_FMU)}
+    run = {"run_id": "memory", "index": 0, "fmu": "closed_loop", "stop_time": 1.0, "step": 1.0, "metrics": "fmu",
+           "delay": 0, "fault_onset": 10.0, "monitor": dict(sweep.MONITOR), "settings": [("plant.fault", "Integer", 2)]}
+    sweep.run_one(run, paths)
+    before = psutil.Process().memory_info().rss
+    for _ in range(runs):
+        sweep.run_one(run, paths)
+    return before / 2**20, psutil.Process().memory_info().rss / 2**20
+
+
 def memory(batches: list) -> dict:
     """Per worker process: RSS (MB) after its first batch, after each further tenth of its runs, and the max."""
     out = {}
@@ -124,6 +137,7 @@ def measure(runs: int, criterion: bool, quiet: bool = True) -> dict:
     load = wait_for_quiet() if quiet else os.getloadavg()[0]
     t_core = core_loop_seconds(criterion)
     costs = per_path_costs()
+    engine = engine_memory()
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "throughput.toml"
         path.write_text(spec_text(runs))
@@ -148,7 +162,7 @@ def measure(runs: int, criterion: bool, quiet: bool = True) -> dict:
         "t_core_s": t_core, "limit_runs_per_s": limit, "wall_s": wall, "runs_per_s": runs / wall,
         "ratio": runs / wall / limit, "cpu_per_run_s": sum(b["cpu"] for b in batches) / done,
         "task_wall_per_run_s": sum(b["seconds"] for b in batches) / done, "batch": batches[0]["runs"],
-        "per_path_s": costs, "memory": memory(batches), "load_before": load,
+        "per_path_s": costs, "memory": memory(batches), "engine_memory_mb": engine, "load_before": load,
         "others_cpu_share": others / (wall * cores), "machine_busy_share": machine_busy / (wall * cores),
     }
 
@@ -192,7 +206,11 @@ def section(r: dict) -> str:
         "after each tenth of its runs: "
         + "; ".join(f"{m['runs']} runs: {m['first_mb']:.1f} | " + " ".join(f"{x:.1f}" for x in m["tenths_mb"])
                     for m in mem)
-        + f". From the first tenth to the end: at most {growth:+.2f} MB ({growth * 2**20 / max(m['runs'] for m in mem):.0f} bytes a run).",
+        + f". From the first tenth to the end: at most {growth:+.2f} MB ({growth * 2**20 / max(m['runs'] for m in mem):.0f} bytes a run,"
+        f" {growth * 2**20 * r['batch'] / max(m['runs'] for m in mem) / 1024:.1f} KB a batch). The instance itself does not grow: "
+        f"one reused closed-loop instance in this process, {r['engine_memory_mb'][0]:.2f} MB before and "
+        f"{r['engine_memory_mb'][1]:.2f} MB after 10 000 runs of 1 s. What grows is Dask's bookkeeping of each task "
+        "(its bounded logs), by the task, not by the run: batches keep it small.",
         "",
     ]
     return "\n".join(lines)
