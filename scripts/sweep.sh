@@ -5,5 +5,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/setup.sh
-[ -f target/fmu/ArmClosedLoop.fmu ] || cargo run --release --bin package
+# The FMUs as the sources are (the bytes are deterministic); its log only if it fails.
+log=$(cargo run --release --quiet --bin package 2>&1) || { echo "$log" >&2; exit 1; }
 exec .venv/bin/python python/ftc_sweep.py "$@"
