@@ -64,6 +64,15 @@ impl TwoLinkArm {
     }
 }
 
+impl TwoLinkArm {
+    /// The Coriolis/centripetal matrix C(q, q̇), chosen so that Ṁ − 2C is skew-symmetric:
+    /// C q̇ = [−h (2 q̇1 q̇2 + q̇2²); h q̇1²] (eq. 2), in the Christoffel form.
+    pub fn coriolis_matrix(&self, q: &Vector<2>, qdot: &Vector<2>) -> Matrix<2> {
+        let h = self.h(q);
+        Matrix::<2>::new(-h * qdot[1], -h * (qdot[0] + qdot[1]), h * qdot[0], 0.0)
+    }
+}
+
 impl Manipulator<2> for TwoLinkArm {
     fn inertia(&self, q: &Vector<2>) -> Matrix<2> {
         let Self { m1, m2, l1, r1, r2, i1, i2, .. } = *self;
@@ -75,10 +84,8 @@ impl Manipulator<2> for TwoLinkArm {
         Matrix::<2>::new(m11, m12, m12, m22)
     }
 
-    fn coriolis_matrix(&self, q: &Vector<2>, qdot: &Vector<2>) -> Matrix<2> {
-        // C q̇ = [−h (2 q̇1 q̇2 + q̇2²); h q̇1²] (eq. 2), in the Christoffel form.
-        let h = self.h(q);
-        Matrix::<2>::new(-h * qdot[1], -h * (qdot[0] + qdot[1]), h * qdot[0], 0.0)
+    fn coriolis(&self, q: &Vector<2>, qdot: &Vector<2>) -> Vector<2> {
+        self.coriolis_matrix(q, qdot) * qdot
     }
 
     fn gravity(&self, q: &Vector<2>) -> Vector<2> {

@@ -129,7 +129,7 @@ impl<const N: usize> EsoState<N> {
 
     /// V(x1, x̂2) x̂2 + G(x1).
     pub fn bias<A: Manipulator<N>>(&self, arm: &A, x1: &Vector<N>) -> Vector<N> {
-        arm.coriolis(x1, &self.velocity) + arm.gravity(x1)
+        arm.bias(x1, &self.velocity)
     }
 
     /// The right-hand side of eq. 5 for the measured position x1, given the rigid-body

@@ -9,14 +9,14 @@ pub type Matrix<const N: usize> = SMatrix<f64, N, N>;
 pub trait Manipulator<const N: usize> {
     /// The inertia matrix M(q): symmetric positive definite.
     fn inertia(&self, q: &Vector<N>) -> Matrix<N>;
-    /// The Coriolis/centripetal matrix C(q, q̇), chosen so that Ṁ − 2C is skew-symmetric.
-    fn coriolis_matrix(&self, q: &Vector<N>, qdot: &Vector<N>) -> Matrix<N>;
+    /// The Coriolis/centripetal torque V(q, q̇) q̇ = C(q, q̇) q̇.
+    fn coriolis(&self, q: &Vector<N>, qdot: &Vector<N>) -> Vector<N>;
     /// The gravity torque G(q).
     fn gravity(&self, q: &Vector<N>) -> Vector<N>;
 
-    /// The Coriolis/centripetal torque V(q, q̇) q̇ = C(q, q̇) q̇.
-    fn coriolis(&self, q: &Vector<N>, qdot: &Vector<N>) -> Vector<N> {
-        self.coriolis_matrix(q, qdot) * qdot
+    /// The bias torque V(q, q̇) q̇ + G(q): what holds the arm at (q, q̇) with q̈ = 0.
+    fn bias(&self, q: &Vector<N>, qdot: &Vector<N>) -> Vector<N> {
+        self.coriolis(q, qdot) + self.gravity(q)
     }
 
     /// M(q)⁻¹ rhs, by Cholesky factorisation (no inverse is formed). `None` when M(q) is not
