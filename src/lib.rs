@@ -9,3 +9,4 @@
 pub mod core;
 pub mod fmi2;
 pub mod models;
+pub mod urdf;
