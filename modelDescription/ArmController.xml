@@ -117,15 +117,17 @@
       <!-- tau feeds through from the measured position and, for an external reference, from q_ref/qdot_ref/qddot_ref -->
       <Unknown index="9" dependencies="1 2 3 4 5 6 7 8"/>
       <Unknown index="10" dependencies="1 2 3 4 5 6 7 8"/>
-      <!-- the estimates are the observer's state at this communication point: no direct feedthrough -->
-      <Unknown index="11" dependencies=""/>
-      <Unknown index="12" dependencies=""/>
+      <!-- the estimates are the observer's state at this communication point; until the first
+           step the position estimate follows q (the first-sample rule) -->
+      <Unknown index="11" dependencies="1 2"/>
+      <Unknown index="12" dependencies="1 2"/>
       <Unknown index="13" dependencies=""/>
       <Unknown index="14" dependencies=""/>
       <Unknown index="15" dependencies=""/>
       <Unknown index="16" dependencies=""/>
-      <Unknown index="17" dependencies="3 4"/>
-      <Unknown index="18" dependencies="3 4"/>
+      <!-- the reference ramp starts from the q of the first tick (until then, the q set last) -->
+      <Unknown index="17" dependencies="1 2 3 4"/>
+      <Unknown index="18" dependencies="1 2 3 4"/>
       <Unknown index="19" dependencies="1 2 3 4"/>
       <Unknown index="20" dependencies="1 2 3 4"/>
     </Outputs>

@@ -252,7 +252,6 @@ fn a_crafted_state_is_validated_like_a_set_of_its_values() {
         ("kp = -1000", &f, Crafted::open(bytes.clone()).real(controller.variable("kp").slot, -1000.0).seal(), "kp"),
         ("stop NaN", &f, Crafted::open(bytes.clone()).stop_time(Some(f64::NAN)).seal(), "stop time"),
         ("time inf", &f, Crafted::open(bytes.clone()).time(f64::INFINITY).seal(), "time"),
-        ("tau NaN", &f, Crafted::open(bytes.clone()).real(controller.variable("tau[1]").slot, f64::NAN).seal(), "tau[1]"),
         (
             "noise_std = -5",
             &p,
@@ -268,6 +267,12 @@ fn a_crafted_state_is_validated_like_a_set_of_its_values() {
         assert!(m.contains(named), "{what}: {m}");
         assert_eq!(unsafe { fmi2Reset(fmu.c) }, OK);
     }
+    // Stored outputs are not trusted: a state whose tau was crafted is recomputed before use.
+    let (status, s) = deserialize(&f, &Crafted::open(bytes.clone()).real(controller.variable("tau[1]").slot, f64::NAN).seal());
+    assert_eq!(status, OK);
+    assert_eq!(unsafe { fmi2SetFMUstate(f.c, s) }, OK);
+    assert!(f.get_real(&["tau[1]", "tau[2]"]).iter().all(|x| x.is_finite()));
+    free_state(&f, s);
     // A state saved in Error can be restored, and leaves the instance resettable and freeable.
     let in_error = Crafted::open(bytes.clone()).state_code(State::Error as u16).seal();
     let (status, s) = deserialize(&f, &in_error);

@@ -38,7 +38,7 @@ fn inconsistent_descriptions_are_refused_with_a_clear_message() {
         (CONTROLLER.replacen(r#"<Real min="0" max="1" start="0.01"/>"#, r#"<Real min="0" max="1" start="2"/>"#, 1), "epsilon: start 2 lies outside [min, max]"),
         (CONTROLLER.replacen(r#"guid="@GUID@""#, r#"guid="{1234}""#, 1), "guid must be the placeholder"),
         (CONTROLLER.replacen(r#"<Integer min="1" max="3" start="3"/>"#, r#"<Integer min="1" max="3" start="4"/>"#, 1), "law: start 4 lies outside [min, max]"),
-        (CONTROLLER.replacen(r#"<Unknown index="12" dependencies=""/>"#, r#"<Unknown index="12" dependencies="21"/>"#, 1), "output q_hat[2] depends on gamma1, which is not an input"),
+        (CONTROLLER.replacen(r#"<Unknown index="12" dependencies="1 2"/>"#, r#"<Unknown index="12" dependencies="21"/>"#, 1), "output q_hat[2] depends on gamma1, which is not an input"),
         (CONTROLLER.replacen(r#"      <Unknown index="47"/>"#, "", 1), "eso_gain[1] (index 47) must be listed in ModelStructure/InitialUnknowns"),
     ];
     for (text, expected) in cases {

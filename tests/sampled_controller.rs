@@ -201,3 +201,52 @@ fn the_tick_counter_is_part_of_the_fmu_state() {
     free_state(&fresh, s);
     free_state(&f, saved);
 }
+
+#[test]
+fn a_master_whose_time_drifts_from_the_tick_grid_keeps_the_controller_on_it() {
+    // Steps a hair longer than the period, as a master's added-up times drift: after 20 000 of
+    // them the points lie 2 periods·1e-3 off k·T, beyond the tick tolerance, yet every point
+    // stays a tick (the grid follows the master) and no step warns.
+    let f = Fmu::ready(Which::Controller, "drift");
+    let h = 1e-3 * (1.0 + 1e-7);
+    let mut t = 0.0;
+    for k in 0..20_000 {
+        assert_eq!(f.set_real(&["q[1]"], &[1e-6 * (k % 7) as f64]), OK);
+        let status = f.step(t, h);
+        assert_eq!(status, OK, "step {k}: {}", last_message("drift"));
+        t += h;
+    }
+}
+
+#[test]
+fn at_times_too_large_to_tell_ticks_apart_a_step_is_refused_not_hung() {
+    for which in [Which::Controller, Which::ClosedLoop] {
+        let name = format!("far-{which:?}");
+        let f = Fmu::new(which, &name);
+        assert_eq!(f.setup(5e12, None), OK);
+        assert_eq!(unsafe { (fmi2EnterInitializationMode(f.c), fmi2ExitInitializationMode(f.c)) }, (OK, OK));
+        assert_eq!(f.step(5e12, 0.5), ERROR);
+        assert!(last_message(&name).contains("cannot tell its ticks apart"), "{}", last_message(&name));
+    }
+}
+
+#[test]
+fn a_master_that_adds_up_its_steps_reaches_its_stop_time() {
+    let f = Fmu::new(Which::Plant, "stop");
+    assert_eq!(f.setup(9999.0, Some(10_000.0)), OK);
+    assert_eq!(unsafe { (fmi2EnterInitializationMode(f.c), fmi2ExitInitializationMode(f.c)) }, (OK, OK));
+    let mut t = 9999.0;
+    for _ in 0..1000 {
+        assert_eq!(f.step(t, 1e-3), OK, "{}", last_message("stop"));
+        t += 1e-3;
+    }
+    assert!((t - 10_000.0).abs() < 1e-8);
+}
+
+#[test]
+fn the_closed_loop_refuses_a_delay_it_does_not_have() {
+    let f = Fmu::new(Which::ClosedLoop, "loop-delay");
+    assert_eq!(f.setup(0.0, None), OK);
+    assert_eq!(f.set_integer(&["controller.input_delay"], &[1]), ERROR);
+    assert!(last_message("loop-delay").contains("no delay to compensate"), "{}", last_message("loop-delay"));
+}

@@ -83,8 +83,14 @@ impl EsoGains {
         // The other two roots, of s² + B s + C = (s³ + a1 s² + a2 s + a3) / (s − r), from
         // Vieta's relations in whichever form does not cancel (the roots may span many decades).
         let r = 0.5 * (lo + hi) * sigma;
-        let c = -self.a3 / r;
-        let b = if r.abs() <= 0.5 * self.a1 { self.a1 + r } else { (c - self.a2) / r };
+        // A small root may have few exact bits (when a3 ≪ σ³): then no division by it.
+        let (b, c) = if r.abs() <= 0.5 * self.a1 {
+            let b = self.a1 + r;
+            (b, self.a2 + r * b)
+        } else {
+            let c = -self.a3 / r;
+            ((c - self.a2) / r, c)
+        };
         let bound = |root: f64| if root < 0.0 { -2.0 / root } else { 0.0 };
         let tau = b.abs().max(c.abs().sqrt());
         let (bs, cs) = (b / tau, c / tau / tau);
@@ -215,6 +221,9 @@ mod tests {
         let wide = EsoGains { a1: 1e300, a2: 1e300, a3: 1e300 };
         assert!((wide.euler_step_limit() - 2e-300).abs() < 1e-312, "{:e}", wide.euler_step_limit());
         assert!(EsoGains::from_gammas([8.0, 28.0, 7.0], 1e-103).unwrap_err().contains("not positive finite"));
+        // A vanishing γ3: the cubic is s (s² + 16 s + 112) up to 1e-320, limit 16/112.
+        let tiny = EsoGains::from_gammas([8.0, 28.0, 1.25e-321], 0.5).unwrap();
+        assert!((tiny.euler_step_limit() - 16.0 / 112.0).abs() < 1e-12, "{}", tiny.euler_step_limit());
         assert!(EsoGains::bandwidth(1e103).unwrap_err().contains("not positive finite"));
     }
 

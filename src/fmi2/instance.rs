@@ -427,6 +427,9 @@ impl<M: Model> Slave for Instance<M> {
                 Num(sim.time)
             )));
         }
+        if !(t + h).is_finite() {
+            return Err(Failure::error(format!("a step of {} s from t = {} overflows the time", Num(h), Num(t))));
+        }
         if t + h == t {
             return Err(Failure::error(format!(
                 "a step of {} s from t = {} does not advance the time in double precision: the step is below the time resolution there",
@@ -435,7 +438,8 @@ impl<M: Model> Slave for Instance<M> {
             )));
         }
         if let Some(stop) = sim.stop_time {
-            if t + h > stop && !same_time(t + h, stop, h) {
+            // A master that adds up its steps lands near, not on, its stop time: within rounding.
+            if t + h > stop && (t + h - stop) > TIME_TOLERANCE * stop.abs().max(1.0) {
                 return Err(Failure::error(format!(
                     "a step to t = {} passes the stop time {} set by fmi2SetupExperiment",
                     Num(t + h),
@@ -449,6 +453,8 @@ impl<M: Model> Slave for Instance<M> {
             sim.model.update_outputs(&mut sim.store, sim.time, &sim.exchange);
             sim.outputs_stale = false;
         }
+        // The model steps with the torque its outputs hold: never with one that overflowed.
+        Self::outputs_finite(&sim.store).inspect_err(|_| sim.outputs_stale = true)?;
         let warning = sim.model.do_step(&sim.store, t, h, &sim.exchange).map_err(|refusal| match refusal {
             StepRefusal::Discard(why) => Failure::discard(why),
             StepRefusal::Error(why) => Failure::error(why),

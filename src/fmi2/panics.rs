@@ -45,8 +45,9 @@ pub fn install_hook() {
 
 /// Runs `body`, turning a panic into its text.
 pub fn contain<R>(body: impl FnOnce() -> R) -> Result<R, String> {
-    DEPTH.with(|d| d.set(d.get() + 1));
+    let _ = DEPTH.try_with(|d| d.set(d.get() + 1));
     let result = catch_unwind(AssertUnwindSafe(body));
-    DEPTH.with(|d| d.set(d.get() - 1));
-    result.map_err(|payload| CAUGHT.with(|c| c.borrow_mut().take()).unwrap_or_else(|| payload_text(&*payload).to_string()))
+    let _ = DEPTH.try_with(|d| d.set(d.get() - 1));
+    // try_with: during thread teardown the slot may be gone; the payload's text is then all there is.
+    result.map_err(|payload| CAUGHT.try_with(|c| c.borrow_mut().take()).ok().flatten().unwrap_or_else(|| payload_text(&*payload).to_string()))
 }

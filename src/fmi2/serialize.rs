@@ -142,9 +142,6 @@ pub fn decode<M: Model>(bytes: &[u8]) -> Result<Simulation<M>, String> {
             Kind::Boolean => continue,
         };
         let computed = matches!(v.causality, Causality::Output | Causality::CalculatedParameter);
-        if computed && !value.is_finite() {
-            return Err(format!("the serialized FMU state holds a non-finite output {} = {}", v.name, Num(value)));
-        }
         if !computed {
             check_value(v, value).map_err(|why| format!("the serialized FMU state holds a value this model rejects: {why}"))?;
         }
@@ -155,14 +152,19 @@ pub fn decode<M: Model>(bytes: &[u8]) -> Result<Simulation<M>, String> {
     if !dynamic.bytes.is_empty() {
         return Err("the serialized FMU state has unexpected bytes in its dynamic state".into());
     }
-    // The outputs these values lead to must be finite, as for a set of them.
-    let mut outputs = store.clone();
-    model.update_outputs(&mut outputs, time, &exchange);
-    if let Some(v) = M::DESCRIPTION.computed_reals.iter().find_map(|&slot| {
-        let x = outputs.real()[slot];
-        (!x.is_finite()).then(|| M::DESCRIPTION.variables.iter().find(|v| v.kind == Kind::Real && v.slot == slot))
-    }).flatten() {
-        return Err(format!("the serialized FMU state is rejected: with its values the output {} would be {}", v.name, Num(outputs.real()[v.slot])));
+    // Where a set of these values would have computed the outputs (initialisation, between
+    // steps, outputs current), they must be finite, as for that set. Elsewhere (Instantiated,
+    // after an error) the stored outputs mean nothing; every read recomputes and checks them.
+    if matches!(state, State::InitializationMode | State::StepComplete) && !outputs_stale {
+        let mut outputs = store.clone();
+        model.update_outputs(&mut outputs, time, &exchange);
+        if let Some(v) = M::DESCRIPTION.computed_reals.iter().find_map(|&slot| {
+            let x = outputs.real()[slot];
+            (!x.is_finite()).then(|| M::DESCRIPTION.variables.iter().find(|v| v.kind == Kind::Real && v.slot == slot))
+        }).flatten() {
+            return Err(format!("the serialized FMU state is rejected: with its values the output {} would be {}", v.name, Num(outputs.real()[v.slot])));
+        }
     }
-    Ok(Simulation { state, store, model, time, stop_time: has_stop.then_some(stop), outputs_stale, exchange })
+    // The stored outputs are not trusted: they are recomputed from the state before any use.
+    Ok(Simulation { state, store, model, time, stop_time: has_stop.then_some(stop), outputs_stale: true, exchange })
 }

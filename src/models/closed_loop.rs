@@ -103,10 +103,9 @@ fn part_error(part: &str) -> impl Fn(String) -> String + '_ {
 }
 
 impl ArmClosedLoop {
-    /// One sample for the monitor at a tick, from the parts' outputs there; each tick once
-    /// (the last sample of a step is the first of the next).
+    /// One sample for the monitor at a tick, from the parts' outputs there; each tick once.
     fn record(monitor: &mut Monitor<2>, controller: &ArmController, cs: &c::Store, ps: &p::Store, t: f64) {
-        if monitor.recorded > controller.clock().ticks {
+        if monitor.recorded != controller.clock().ticks {
             return;
         }
         let pair = |store: &[f64], slots: [usize; 2]| Vector::<2>::new(store[slots[0]], store[slots[1]]);
@@ -137,6 +136,11 @@ impl Model for ArmClosedLoop {
         let (cs, ps) = split(store);
         ArmController::check(&cs).map_err(part_error("controller"))?;
         ArmPlant::check(&ps).map_err(part_error("plant"))?;
+        if cs.integer[c::integer::INPUT_DELAY] != 0 {
+            return Err("controller.input_delay must be 0 here: inside the closed loop the plant receives each torque at the \
+                        tick it is computed, so there is no delay to compensate"
+                .into());
+        }
         monitor_settings(store, &ps).map(|_| ())
     }
 
@@ -168,7 +172,13 @@ impl Model for ArmClosedLoop {
         split_into(store, &mut cs, &mut ps);
         Self::exchange(&self.controller, &self.plant, &mut cs, &mut ps, time);
         gather(store, &cs, &ps);
-        let m = self.monitor.metrics();
+        // The sample of this point counts as the master sees it now (inputs and tunings set
+        // here included); the step from here records it for good.
+        let mut monitor = self.monitor;
+        if self.controller.clock().due_at(time) {
+            Self::record(&mut monitor, &self.controller, &cs, &ps, time);
+        }
+        let m = monitor.metrics();
         let outputs = [
             (real::MONITOR_RMSE, m.rmse),
             (real::MONITOR_MAX_ERROR, m.max_error),
@@ -200,7 +210,6 @@ impl Model for ArmClosedLoop {
         split_into(store, &mut cs, &mut ps);
         let end = time + h;
         let mut t = time;
-        let mut warning = None;
         // Tick to tick, exactly the two-FMU loop at the sample period (tick instants counted as
         // integers, full pieces of one period); where the step is off the grid, the first and
         // last pieces are shorter and the controller holds its command over them.
@@ -208,6 +217,9 @@ impl Model for ArmClosedLoop {
             let clock = controller.clock();
             let on_tick = clock.due_at(t);
             let boundary = if on_tick { clock.instant(clock.ticks + 1) } else { clock.next() };
+            if !(boundary > t) {
+                return Err(StepRefusal::Error(format!("the controller's ticks do not advance at t = {}", crate::core::num::Num(t))));
+            }
             let ends_on_it = (boundary - end).abs() <= 1e-3 * clock.period;
             let last = ends_on_it || boundary > end;
             let piece = if on_tick && (!last || ends_on_it) { clock.period } else if last { end - t } else { boundary - t };
@@ -215,20 +227,19 @@ impl Model for ArmClosedLoop {
             if on_tick {
                 Self::record(&mut monitor, &controller, &cs, &ps, t);
             }
-            let stepped = controller.do_step(&cs, t, piece, &GAUSS_SEIDEL).map_err(|r| prefixed("controller", r))?;
-            warning = warning.or(stepped);
-            plant.do_step(&ps, t, piece, &Exchange::default()).map_err(|r| prefixed("plant", r))?;
+            // The controller's warnings speak of a master's exchange; inside the loop there is
+            // none (each torque reaches the plant at its tick, no delay is possible).
+            controller.do_step(&cs, t, piece, &GAUSS_SEIDEL).map_err(|r| prefixed("controller", r))?;
+            // The sensor samples at the ticks; a piece that ends between them keeps its reading.
+            plant.integrate(&ps, t, piece, last && !ends_on_it).map_err(|r| prefixed("plant", r))?;
             if last {
                 break;
             }
             t = boundary;
         }
         Self::exchange(&controller, &plant, &mut cs, &mut ps, end);
-        if controller.clock().due_at(end) {
-            Self::record(&mut monitor, &controller, &cs, &ps, end);
-        }
         (self.controller, self.plant, self.controller_store, self.plant_store, self.monitor) = (controller, plant, cs, ps, monitor);
-        Ok(warning)
+        Ok(None)
     }
 
     fn save_state(&self, out: &mut StateWriter) {

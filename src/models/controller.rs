@@ -311,6 +311,14 @@ impl Model for ArmController {
                 Num(h), Num(period), Num(MAX_TICKS_PER_CALL as f64 * period)
             )));
         }
+        // Ticks must stay apart in double precision: at times this large they no longer would.
+        if 4.0 * f64::EPSILON * (time + h).abs() > 0.25 * period {
+            return Err(StepRefusal::Error(format!(
+                "at t = {} the time resolution of double precision is coarser than a quarter of sample_period = {} s: \
+                 the controller cannot tell its ticks apart; start the experiment nearer to t = 0",
+                Num(time + h), Num(period)
+            )));
+        }
         let q = pair(&store.real, real::Q);
         // The torque the plant receives over this step: the output at `time`, as the master read it.
         let received = pair(&store.real, real::TAU);
@@ -318,6 +326,11 @@ impl Model for ArmController {
         let on_tick = clock.due_at(time);
         let core = &self.config.core;
         let mut next = self.dynamic;
+        if on_tick {
+            // A master that adds up its steps drifts from k·T by rounding: the tick grid follows
+            // its communication points, so that the drift never accumulates into a lost tick.
+            next.clock.start += time - clock.next();
+        }
         if !self.started() && ticks > 0 {
             // The first sample: the observer and the reference ramp start from the q of the first tick.
             next.eso.position = q;

@@ -79,9 +79,34 @@ impl ArmPlant {
     fn read_sensor(&mut self) {
         self.measured = self.instruments.sensor.measure(&self.state.q, &mut self.noise);
     }
+
+    /// Advances the arm from `time` to `time + h` with the torque input held, then reads the
+    /// sensor, unless `hold_reading` (a sampled loop reads it at its ticks only).
+    pub(crate) fn integrate(&mut self, store: &Store, time: f64, h: f64, hold_reading: bool) -> Result<(), StepRefusal> {
+        if h > MAX_STEP {
+            return Err(StepRefusal::Discard(format!(
+                "step size {} s is longer than the {} s this FMU integrates in one call ({} RK4 substeps of at most {} s); \
+                 take steps of at most {} s",
+                Num(h), Num(MAX_STEP), MAX_SUBSTEPS_PER_CALL, Num(MAX_SUBSTEP), Num(MAX_STEP)
+            )));
+        }
+        let command = pair(&store.real, real::TAU);
+        let tau = self.instruments.torque_limit.as_ref().map_or(command, |limit| clip(&command, limit));
+        match self.plant.advance(time, h, &self.state, &tau) {
+            Ok(next) => {
+                self.state = next;
+                if !hold_reading {
+                    self.read_sensor();
+                }
+                Ok(())
+            }
+            Err(PlantError::NonFinite { t }) | Err(PlantError::SingularInertia { t }) => Err(StepRefusal::Error(format!(
+                "the arm's state would become non-finite at t = {} under tau = {}; it stays at t = {}",
+                Num(t), Nums(tau.as_slice()), Num(time)
+            ))),
+        }
+    }
 }
-
-
 
 impl Model for ArmPlant {
     type Store = Store;
@@ -118,26 +143,7 @@ impl Model for ArmPlant {
     }
 
     fn do_step(&mut self, store: &Store, time: f64, h: f64, _: &Exchange) -> Result<Option<StepWarning>, StepRefusal> {
-        if h > MAX_STEP {
-            return Err(StepRefusal::Discard(format!(
-                "step size {} s is longer than the {} s this FMU integrates in one call ({} RK4 substeps of at most {} s); \
-                 take steps of at most {} s",
-                Num(h), Num(MAX_STEP), MAX_SUBSTEPS_PER_CALL, Num(MAX_SUBSTEP), Num(MAX_STEP)
-            )));
-        }
-        let command = pair(&store.real, real::TAU);
-        let tau = self.instruments.torque_limit.as_ref().map_or(command, |limit| clip(&command, limit));
-        match self.plant.advance(time, h, &self.state, &tau) {
-            Ok(next) => {
-                self.state = next;
-                self.read_sensor();
-                Ok(None)
-            }
-            Err(PlantError::NonFinite { t }) | Err(PlantError::SingularInertia { t }) => Err(StepRefusal::Error(format!(
-                "the arm's state would become non-finite at t = {} under tau = {}; it stays at t = {}",
-                Num(t), Nums(tau.as_slice()), Num(time)
-            ))),
-        }
+        self.integrate(store, time, h, false).map(|_| None)
     }
 
     fn save_state(&self, out: &mut StateWriter) {
