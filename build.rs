@@ -28,9 +28,26 @@ fn main() {
     let out_dir = std::env::var("OUT_DIR").expect("cargo sets OUT_DIR");
     // The FMU binary exports the FMI functions and nothing else: fmi-sys carries a #[no_mangle]
     // helper of its own (callback_log) that would otherwise leak into the dynamic symbol table.
-    let exports = Path::new(&out_dir).join("exports.map");
-    std::fs::write(&exports, "{\n  global: fmi2*;\n  local: callback_log; *;\n};\n").expect("OUT_DIR is writable");
-    println!("cargo:rustc-cdylib-link-arg=-Wl,--version-script={}", exports.display());
+    // A version script is an ELF linker's tool: only Linux targets get it. Windows gets a
+    // module-definition file naming exactly the exported FMI functions; GNU ld merges it with the
+    // one rustc writes (which lists callback_log too), so scripts/win64-gcc, the linker that
+    // .cargo/config.toml sets for the target, drops rustc's and links with this one alone.
+    match std::env::var("CARGO_CFG_TARGET_OS").as_deref() {
+        Ok("linux") => {
+            let exports = Path::new(&out_dir).join("exports.map");
+            std::fs::write(&exports, "{\n  global: fmi2*;\n  local: callback_log; *;\n};\n").expect("OUT_DIR is writable");
+            println!("cargo:rustc-cdylib-link-arg=-Wl,--version-script={}", exports.display());
+        }
+        Ok("windows") => {
+            let source = "src/fmi2/exports.rs";
+            println!("cargo:rerun-if-changed={source}");
+            let text = std::fs::read_to_string(source).unwrap_or_else(|e| fail(source, &format!("cannot read the file: {e}")));
+            let exports = Path::new(&out_dir).join("fmi2.def");
+            std::fs::write(&exports, module_definition(source, &text)).expect("OUT_DIR is writable");
+            println!("cargo:rustc-cdylib-link-arg={}", exports.display());
+        }
+        _ => {}
+    }
     let mut texts = std::collections::HashMap::new();
     for model in MODELS {
         let path = format!("modelDescription/{model}.xml");
@@ -56,6 +73,33 @@ fn emit(out_dir: &str, model: &str, path: &str, text: &str) {
     let code = generate(model, &description, &text.replace(GUID_PLACEHOLDER, &guid), &guid);
     let out = Path::new(out_dir).join(format!("{model}_variables.rs"));
     std::fs::write(&out, code).unwrap_or_else(|e| fail(path, &format!("cannot write {out:?}: {e}")));
+}
+
+/// The module-definition file exporting the functions that `exports` marks `#[no_mangle]`: the
+/// line after each attribute declares one `extern "C" fn fmi2...`.
+fn module_definition(path: &str, exports: &str) -> String {
+    let mut def = String::from("EXPORTS\n");
+    let mut lines = exports.lines();
+    let mut count = 0;
+    while let Some(line) = lines.next() {
+        if line.trim() != "#[no_mangle]" {
+            continue;
+        }
+        let next = lines.next().unwrap_or_default();
+        let name = next
+            .split_once("extern \"C\" fn ")
+            .map(|(_, rest)| rest.split(|c: char| !c.is_ascii_alphanumeric() && c != '_').next().unwrap_or_default())
+            .unwrap_or_default();
+        if !name.starts_with("fmi2") {
+            fail(path, &format!("a #[no_mangle] item that is not an extern \"C\" fn fmi2*: {next:?}"));
+        }
+        writeln!(def, "    {name}").unwrap();
+        count += 1;
+    }
+    if count == 0 {
+        fail(path, "no #[no_mangle] extern \"C\" fn fmi2* found to export");
+    }
+    def
 }
 
 fn guid_of(text: &str) -> String {
