@@ -1,8 +1,14 @@
-//! `cargo run --release --bin package`: writes target/fmu/ArmController.fmu and
-//! target/fmu/ArmPlant.fmu, each holding its modelDescription.xml, the shared library under
-//! binaries/linux64/<modelIdentifier>.so and documentation/index.html; the controller also
-//! carries the tuning presets under resources/presets/. Then the closed loop of both as an SSP
-//! 1.0 system, target/ssp/ArmLoop.ssp (see ssp.rs).
+//! `cargo run --release --bin package`: writes target/fmu/ArmController.fmu,
+//! target/fmu/ArmPlant.fmu and target/fmu/ArmClosedLoop.fmu, each holding its
+//! modelDescription.xml, the shared library under binaries/linux64/<modelIdentifier>.so and,
+//! cross-built with MinGW, binaries/win64/<modelIdentifier>.dll, and documentation/index.html; the
+//! controller also carries the tuning presets under resources/presets/. Then the closed loop of
+//! both as an SSP 1.0 system, target/ssp/ArmLoop.ssp (see ssp.rs).
+//!
+//! linux64 is always built. win64 is built when its toolchain is there (the Rust target
+//! x86_64-pc-windows-gnu and MinGW's x86_64-w64-mingw32-gcc; scripts/setup.sh installs both);
+//! without it the packager says which part is missing and packs linux64 alone, and a failed win64
+//! build with the toolchain present is an error.
 
 mod ssp;
 
@@ -132,7 +138,15 @@ fn presets() -> Result<Vec<(String, Vec<u8>)>, Box<dyn std::error::Error>> {
     Ok(files)
 }
 
-fn write_fmu(d: &ModelDescription, library: &Path, out_dir: &Path, resources: &[(String, Vec<u8>)]) -> Result<PathBuf, Box<dyn std::error::Error>> {
+/// One platform's build of the FMU library: the folder under binaries/, the file extension
+/// there, and the library cargo wrote.
+struct Binary {
+    platform: &'static str,
+    extension: &'static str,
+    library: PathBuf,
+}
+
+fn write_fmu(d: &ModelDescription, binaries: &[Binary], out_dir: &Path, resources: &[(String, Vec<u8>)]) -> Result<PathBuf, Box<dyn std::error::Error>> {
     let path = out_dir.join(format!("{}.fmu", d.model_identifier));
     let mut zip = zip::ZipWriter::new(std::fs::File::create(&path)?);
     // A fixed timestamp keeps the archive reproducible.
@@ -141,8 +155,10 @@ fn write_fmu(d: &ModelDescription, library: &Path, out_dir: &Path, resources: &[
         .last_modified_time(zip::DateTime::default());
     zip.start_file("modelDescription.xml", options)?;
     zip.write_all(d.xml.as_bytes())?;
-    zip.start_file(format!("binaries/linux64/{}.so", d.model_identifier), options.unix_permissions(0o755))?;
-    zip.write_all(&std::fs::read(library)?)?;
+    for b in binaries {
+        zip.start_file(format!("binaries/{}/{}.{}", b.platform, d.model_identifier, b.extension), options.unix_permissions(0o755))?;
+        zip.write_all(&std::fs::read(&b.library)?)?;
+    }
     zip.start_file("documentation/index.html", options)?;
     zip.write_all(documentation(d).as_bytes())?;
     for (name, bytes) in resources {
@@ -153,31 +169,100 @@ fn write_fmu(d: &ModelDescription, library: &Path, out_dir: &Path, resources: &[
     Ok(path)
 }
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
-    // Cargo builds the cdylib only when asked for the library itself; do so, in the same profile
-    // directory as this binary (release for `cargo run --release`).
-    let exe = std::env::current_exe()?;
-    let profile_dir = exe.parent().ok_or("no directory of the packager")?;
+const WIN64_TARGET: &str = "x86_64-pc-windows-gnu";
+const MINGW_GCC: &str = "x86_64-w64-mingw32-gcc";
+
+/// `cargo build --lib` of the FMU library, in the profile of this binary (release for
+/// `cargo run --release`), for the host or for `target`.
+fn cargo_build(release: bool, target: Option<&str>, env: &[(&str, String)]) -> std::io::Result<bool> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut build = std::process::Command::new(cargo);
     build.args(["build", "--lib", "--manifest-path", concat!(env!("CARGO_MANIFEST_DIR"), "/Cargo.toml")]);
-    if profile_dir.ends_with("release") {
+    if release {
         build.arg("--release");
     }
-    if !build.status()?.success() {
+    if let Some(target) = target {
+        build.args(["--target", target]);
+    }
+    // From the project's folder, where cargo finds .cargo/config.toml, whatever the caller's.
+    build.current_dir(env!("CARGO_MANIFEST_DIR")).envs(env.iter().map(|(k, v)| (k, v)));
+    Ok(build.status()?.success())
+}
+
+/// What the win64 cross-build needs beyond cargo's defaults, or why it cannot be done here.
+fn win64_toolchain() -> Result<Vec<(&'static str, String)>, String> {
+    let install = "scripts/setup.sh installs both";
+    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+    let libdir = std::process::Command::new(&rustc)
+        .args(["--print", "target-libdir", "--target", WIN64_TARGET])
+        .output()
+        .map_err(|e| format!("cannot run {rustc}: {e}"))?;
+    let libdir = PathBuf::from(String::from_utf8_lossy(&libdir.stdout).trim());
+    let has_std = std::fs::read_dir(&libdir)
+        .map(|entries| entries.flatten().any(|e| e.file_name().to_string_lossy().starts_with("libstd-")))
+        .unwrap_or(false);
+    if !has_std {
+        return Err(format!("the Rust target {WIN64_TARGET} is not installed (`rustup target add {WIN64_TARGET}`; {install})"));
+    }
+    let include = match std::process::Command::new(MINGW_GCC).arg("-print-file-name=include").output() {
+        Ok(out) if out.status.success() => PathBuf::from(String::from_utf8_lossy(&out.stdout).trim()),
+        Ok(out) => return Err(format!("{MINGW_GCC} -print-file-name=include failed: {}", String::from_utf8_lossy(&out.stderr).trim())),
+        Err(e) => return Err(format!("the MinGW linker {MINGW_GCC} is missing ({e}; Debian: `apt-get install gcc-mingw-w64-x86-64`; {install})")),
+    };
+    // bindgen in fmi-sys parses the FMI headers for the target with libclang, which does not
+    // find MinGW's compiler headers (mm_malloc.h) by itself.
+    if !include.join("mm_malloc.h").is_file() {
+        return Err(format!("{MINGW_GCC} names no include directory with mm_malloc.h (it answered {include:?})"));
+    }
+    let mut clang_args = format!("-I{}", include.display());
+    if let Ok(extra) = std::env::var("BINDGEN_EXTRA_CLANG_ARGS_x86_64_pc_windows_gnu") {
+        clang_args = format!("{extra} {clang_args}");
+    }
+    let linker = Path::new(env!("CARGO_MANIFEST_DIR")).join("scripts").join("win64-gcc");
+    Ok(vec![
+        ("BINDGEN_EXTRA_CLANG_ARGS_x86_64_pc_windows_gnu", clang_args),
+        // The export-trimming linker of .cargo/config.toml, named outright (see scripts/win64-gcc).
+        ("CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER", linker.display().to_string()),
+    ])
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    // Cargo builds the cdylib only when asked for the library itself; do so, in the same profile
+    // directory as this binary.
+    let exe = std::env::current_exe()?;
+    let profile_dir = exe.parent().ok_or("no directory of the packager")?;
+    let release = profile_dir.ends_with("release");
+    if !cargo_build(release, None, &[])? {
         return Err("building the FMU library failed".into());
     }
-    let library = profile_dir.join("libftc_fmu.so");
+    let mut binaries = vec![Binary { platform: "linux64", extension: "so", library: profile_dir.join("libftc_fmu.so") }];
+    let mut platforms = vec!["linux64".to_string()];
+    match win64_toolchain() {
+        Ok(env) => {
+            if !cargo_build(release, Some(WIN64_TARGET), &env)? {
+                return Err(format!("building the win64 FMU library (cargo build --lib --target {WIN64_TARGET}) failed, with its toolchain present").into());
+            }
+            let profile = profile_dir.file_name().ok_or("no profile directory")?;
+            let target_dir = profile_dir.parent().ok_or("no target directory")?;
+            let library = target_dir.join(WIN64_TARGET).join(profile).join("ftc_fmu.dll");
+            binaries.push(Binary { platform: "win64", extension: "dll", library });
+            platforms.push("win64".into());
+        }
+        Err(why) => {
+            eprintln!("package: SKIPPING win64 (binaries/win64/*.dll): {why}");
+            platforms.push(format!("win64 SKIPPED: {why}"));
+        }
+    }
     let out_dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target").join("fmu");
     std::fs::create_dir_all(&out_dir)?;
     let presets: Vec<_> = presets()?.into_iter().map(|(name, bytes)| (format!("presets/{name}"), bytes)).collect();
-    println!("wrote {}", write_fmu(ArmController::DESCRIPTION, &library, &out_dir, &presets)?.display());
-    println!("wrote {}", write_fmu(ArmPlant::DESCRIPTION, &library, &out_dir, &[])?.display());
-    println!("wrote {}", write_fmu(ArmClosedLoop::DESCRIPTION, &library, &out_dir, &[])?.display());
+    println!("wrote {}", write_fmu(ArmController::DESCRIPTION, &binaries, &out_dir, &presets)?.display());
+    println!("wrote {}", write_fmu(ArmPlant::DESCRIPTION, &binaries, &out_dir, &[])?.display());
+    println!("wrote {}", write_fmu(ArmClosedLoop::DESCRIPTION, &binaries, &out_dir, &[])?.display());
     // The benchmarks' do-nothing FMU, kept apart from the two that users take.
     let bench_dir = out_dir.join("bench");
     std::fs::create_dir_all(&bench_dir)?;
-    println!("wrote {}", write_fmu(PassThrough::DESCRIPTION, &library, &bench_dir, &[])?.display());
+    println!("wrote {}", write_fmu(PassThrough::DESCRIPTION, &binaries, &bench_dir, &[])?.display());
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     match ssp::write(&out_dir, &root.join("presets"), &root.join("target").join("ssp")) {
         Ok(path) => println!("wrote {}", path.display()),
@@ -186,5 +271,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             std::process::exit(1);
         }
     }
+    println!("platforms: {}", platforms.join("; "));
     Ok(())
 }
