@@ -1,0 +1,186 @@
+"""The win64 binaries (binaries/win64/<modelIdentifier>.dll, cross-built with MinGW by `package`):
+their export table, and the models run for real under wine through fmpy's remoting, against the
+linux64 binaries of the same FMU.
+
+fmpy 0.3.32 runs a win64 FMU on Linux with `simulate_fmu(..., remote_platform='win64')`: its Linux
+client starts its win64 server_tcp.exe under `wine64`, which loads the DLL and answers on port
+8080. What that needs here, all confined to this module and a wine prefix under target/:
+
+- a `wine64` command (tests/python/wine/wine64; Debian's package has none on PATH), which also
+  keeps fmpy's lock file from the server (see the script) and stops the server with the client;
+- bcryptprimitives.dll, which Rust's std imports (ProcessPrng) and wine 8.0 lacks: a stand-in
+  forwarding to RtlGenRandom (tests/python/wine/bcryptprimitives.c), built here with MinGW;
+- an FMU with win64 binaries only, since fmpy refuses remoting for an FMU it could load natively;
+- each run in a Python process of its own (tests/python/wine/remote_run.py: fmpy's client crashes
+  the process that unloads it), one at a time (the server's port is fixed), and no wine process
+  left after any run.
+
+Without a tool (MinGW's objdump, wine64) the tests skip and say which; on CI (CI=true), where
+scripts/setup.sh installs them, a missing tool or win64 binary is a failure instead.
+"""
+
+import json
+import os
+import re
+import shutil
+import socket
+import subprocess
+import sys
+import time
+import zipfile
+
+import numpy as np
+import pytest
+from fmpy import read_model_description, simulate_fmu
+
+from ftc_master import CLOSED_LOOP_FMU, CONTROLLER_FMU, PLANT_FMU, ROOT
+
+FMUS = [CONTROLLER_FMU, PLANT_FMU, CLOSED_LOOP_FMU]
+WINE_DIR = ROOT / "tests" / "python" / "wine"
+WINEPREFIX = ROOT / "target" / "wine"
+SERVER_PORT = 8080  # fmpy's remoting server (rpclib's default port), not configurable
+MINGW_GCC = "x86_64-w64-mingw32-gcc"
+MINGW_OBJDUMP = "x86_64-w64-mingw32-objdump"
+
+
+def unavailable(reason):
+    if os.environ.get("CI") == "true":
+        pytest.fail(f"{reason}; CI runs scripts/setup.sh, which installs it")
+    pytest.skip(reason)
+
+
+def win64_binary(fmu, tmp_path):
+    name = f"binaries/win64/{fmu.stem}.dll"
+    with zipfile.ZipFile(fmu) as z:
+        if name not in z.namelist():
+            unavailable(f"{fmu.name} has no {name}: `package` skipped win64 and said why")
+        return z.extract(name, tmp_path)
+
+
+def dll_exports(dll):
+    """The names in a PE file's export table, as MinGW's objdump lists them."""
+    out = subprocess.run([MINGW_OBJDUMP, "-p", dll], capture_output=True, text=True, check=True).stdout
+    table = out.split("[Ordinal/Name Pointer] Table", 1)[1].split("\n\n", 1)[0]
+    return set(re.findall(r"^\s*\[\s*\d+\]\s+(\S+)\s*$", table, flags=re.M))
+
+
+@pytest.mark.parametrize("fmu", FMUS, ids=lambda p: p.stem)
+def test_win64_binary_exports_what_the_linux64_one_does(fmu, tmp_path):
+    if not shutil.which(MINGW_OBJDUMP):
+        unavailable(f"{MINGW_OBJDUMP} is missing (Debian: binutils-mingw-w64-x86-64, with gcc-mingw-w64-x86-64)")
+    dll = win64_binary(fmu, tmp_path)
+    with zipfile.ZipFile(fmu) as z:
+        so = z.extract(f"binaries/linux64/{fmu.stem}.so", tmp_path)
+    out = subprocess.run(["nm", "-D", "--defined-only", so], capture_output=True, text=True, check=True).stdout
+    linux = {line.split()[-1] for line in out.splitlines() if line.strip()}
+    windows = dll_exports(dll)
+    # fmi-sys's #[no_mangle] callback_log is the one name that used to leak (scripts/win64-gcc).
+    assert "callback_log" not in windows
+    assert windows == linux
+    assert len(windows) == 34 and all(name.startswith("fmi2") for name in windows)
+
+
+def port_in_use(port):
+    with socket.socket() as s:
+        return s.connect_ex(("127.0.0.1", port)) == 0
+
+
+@pytest.fixture(scope="module")
+def wine(tmp_path_factory):
+    """The environment of a remoting run under wine: the prefix, the stand-in DLL, the wrapper.
+    Yields a function that stops every wine process of the prefix; teardown calls it too."""
+    wine64 = next((p for p in ("/usr/lib/wine/wine64", shutil.which("wine64")) if p and os.access(p, os.X_OK)), None)
+    if wine64 is None:
+        unavailable("wine64 is missing (Debian: apt-get install wine64)")
+    wineserver = shutil.which("wineserver") or "/usr/lib/wine/wineserver64"
+    if not shutil.which(MINGW_GCC):
+        unavailable(f"{MINGW_GCC} is missing (Debian: gcc-mingw-w64-x86-64): it builds the test's bcryptprimitives.dll")
+    if port_in_use(SERVER_PORT):
+        pytest.fail(f"something already listens on 127.0.0.1:{SERVER_PORT}, the port of fmpy's remoting server: stop it")
+    env = {
+        "WINEPREFIX": str(WINEPREFIX),
+        "WINEDEBUG": "-all",
+        # No Mono or Gecko installer on a headless machine.
+        "WINEDLLOVERRIDES": "mscoree,mshtml=",
+        "FTC_WINE64": wine64,
+        "FTC_WINE_CLIENT_PID": str(os.getpid()),
+        "PATH": f"{WINE_DIR}{os.pathsep}{os.environ['PATH']}",
+    }
+    full_env = {**os.environ, **env}
+
+    def stop_wine():
+        subprocess.run([wineserver, "-k"], env=full_env, capture_output=True, timeout=60)
+        deadline = time.monotonic() + 10
+        while port_in_use(SERVER_PORT) and time.monotonic() < deadline:
+            time.sleep(0.1)
+
+    try:
+        # The prefix is made once (about 10 s) and kept; a marker tells a finished one.
+        ready = WINEPREFIX / ".ftc-ready"
+        if not ready.exists():
+            shutil.rmtree(WINEPREFIX, ignore_errors=True)
+            WINEPREFIX.mkdir(parents=True)
+            subprocess.run([wine64, "wineboot", "--init"], env=full_env, capture_output=True, timeout=300, check=True)
+            subprocess.run([wineserver, "-w"], env=full_env, capture_output=True, timeout=300)
+            ready.touch()
+        dll = tmp_path_factory.mktemp("wine") / "bcryptprimitives.dll"
+        subprocess.run([MINGW_GCC, "-shared", "-O2", "-s", "-o", dll, WINE_DIR / "bcryptprimitives.c", "-ladvapi32"],
+                       check=True, capture_output=True)
+        shutil.copy(dll, WINEPREFIX / "drive_c" / "windows" / "system32" / "bcryptprimitives.dll")
+        with pytest.MonkeyPatch.context() as m:
+            for k, v in env.items():
+                m.setenv(k, v)
+            yield stop_wine
+    finally:
+        stop_wine()
+
+
+def win64_only(fmu, tmp_path):
+    """A copy of the FMU without binaries/linux64: fmpy remotes only what it cannot load."""
+    copy = tmp_path / fmu.name
+    with zipfile.ZipFile(fmu) as src, zipfile.ZipFile(copy, "w", zipfile.ZIP_DEFLATED) as dst:
+        for item in src.infolist():
+            if not item.filename.startswith("binaries/linux64/"):
+                dst.writestr(item, src.read(item))
+    return copy
+
+
+# Short runs that pass through the abrupt fault (moved from 10 s to 1 s) and, for the parts
+# alone, through their own dynamics: the controller sees q = 0, the plant tau = 0.
+RUNS = {
+    "ArmClosedLoop": (CLOSED_LOOP_FMU, {"plant.fault": 2, "plant.abrupt.Tf[1]": 1.0, "plant.abrupt.Tf[2]": 1.0}),
+    "ArmPlant": (PLANT_FMU, {"fault": 2, "abrupt.Tf[1]": 1.0, "abrupt.Tf[2]": 1.0}),
+    "ArmController": (CONTROLLER_FMU, {}),
+}
+
+
+@pytest.mark.parametrize("run", RUNS)
+def test_win64_binary_under_wine_matches_linux64(run, wine, tmp_path):
+    fmu, values = RUNS[run]
+    win64_binary(fmu, tmp_path)  # or skip (fail on CI) without one
+    outputs = [v.name for v in read_model_description(str(fmu)).modelVariables
+               if v.causality == "output" and v.type == "Real"]
+    kwargs = dict(stop_time=2.0, output_interval=0.01, start_values=values, output=outputs)
+    linux = simulate_fmu(str(fmu), remote_platform=None, **kwargs)
+    out = tmp_path / "win64.npy"
+    try:
+        proc = subprocess.run([sys.executable, WINE_DIR / "remote_run.py", win64_only(fmu, tmp_path), json.dumps(kwargs), out],
+                             capture_output=True, text=True, timeout=120)
+    finally:
+        wine()  # the server and wineserver are gone before the next run takes the port
+    assert proc.returncode == 0 and out.exists(), f"the remoting run failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}"
+    windows = np.load(out)
+    assert np.array_equal(linux["time"], windows["time"]) and len(linux) == 201
+    differences = {n: float(np.max(np.abs(windows[n] - linux[n]))) for n in outputs}
+    angles = [n for n in outputs if re.search(r"(^|\.)(q|q_true|q_hat|e)\[", n)]
+    print(f"{run}: largest |win64 - linux64| {max(differences.values()):.3g} ({max(differences, key=differences.get)}), "
+          f"of the angles {max(differences[n] for n in angles):.3g} rad")
+    for name in outputs:
+        assert np.all(np.isfinite(windows[name])), name
+        # Angles to 1e-9 rad; everything else to 1e-9 of its own scale (tau reaches ~450 N m).
+        scale = 1.0 if name in angles else max(1.0, float(np.max(np.abs(linux[name]))))
+        assert differences[name] <= 1e-9 * scale, (name, differences[name])
+    # The run went through the fault: the loop's or the plant's fault activation is non-zero.
+    kappa = [n for n in outputs if n.endswith("kappa[1]")]
+    if kappa:
+        assert windows[kappa[0]][-1] > 0
