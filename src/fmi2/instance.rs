@@ -447,14 +447,10 @@ impl<M: Model> Slave for Instance<M> {
                 )));
             }
         }
-        // The model steps with its outputs at t current: the controller holds the very torque
-        // the master read (or would have read) at this point.
-        if sim.outputs_stale {
-            sim.model.update_outputs(&mut sim.store, sim.time, &sim.exchange);
-            sim.outputs_stale = false;
-        }
-        // The model steps with the torque its outputs hold: never with one that overflowed.
-        Self::outputs_finite(&sim.store).inspect_err(|_| sim.outputs_stale = true)?;
+        // The model steps with its outputs at t current (the controller holds the very torque
+        // the master read, or would have read, at this point), and never with one that overflowed.
+        self.refresh_outputs()?;
+        let sim = &mut self.sim;
         let warning = sim.model.do_step(&sim.store, t, h, &sim.exchange).map_err(|refusal| match refusal {
             StepRefusal::Discard(why) => Failure::discard(why),
             StepRefusal::Error(why) => Failure::error(why),

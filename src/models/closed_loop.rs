@@ -35,30 +35,23 @@ pub struct ArmClosedLoop {
     monitor: Monitor<2>,
 }
 
+/// The values of one type of the composite store into the parts' stores of that type.
+fn distribute<T: Copy>(sources: &[(u8, usize)], values: &[T], controller: &mut [T], plant: &mut [T]) {
+    for (&value, &(part, at)) in values.iter().zip(sources) {
+        match part {
+            CONTROLLER => controller[at] = value,
+            PLANT => plant[at] = value,
+            _ => {}
+        }
+    }
+}
+
 /// Copies every value of the composite store into the parts' stores (the wired inputs are not
 /// in the composite and keep what the parts' stores hold).
 fn split_into(store: &Store, controller: &mut c::Store, plant: &mut p::Store) {
-    for (slot, &(part, at)) in REAL_SOURCES.iter().enumerate() {
-        match part {
-            CONTROLLER => controller.real[at] = store.real[slot],
-            PLANT => plant.real[at] = store.real[slot],
-            _ => {}
-        }
-    }
-    for (slot, &(part, at)) in INTEGER_SOURCES.iter().enumerate() {
-        match part {
-            CONTROLLER => controller.integer[at] = store.integer[slot],
-            PLANT => plant.integer[at] = store.integer[slot],
-            _ => {}
-        }
-    }
-    for (slot, &(part, at)) in BOOLEAN_SOURCES.iter().enumerate() {
-        match part {
-            CONTROLLER => controller.boolean[at] = store.boolean[slot],
-            PLANT => plant.boolean[at] = store.boolean[slot],
-            _ => {}
-        }
-    }
+    distribute(&REAL_SOURCES, &store.real, &mut controller.real, &mut plant.real);
+    distribute(&INTEGER_SOURCES, &store.integer, &mut controller.integer, &mut plant.integer);
+    distribute(&BOOLEAN_SOURCES, &store.boolean, &mut controller.boolean, &mut plant.boolean);
 }
 
 /// The Reals of the parts' stores (their outputs) back into the composite store.
@@ -194,16 +187,8 @@ impl Model for ArmClosedLoop {
     }
 
     fn do_step(&mut self, store: &Store, time: f64, h: f64, _: &Exchange) -> Result<Option<StepWarning>, StepRefusal> {
-        let clock = self.controller.clock();
-        let ticks = clock.ticks_in(time, h);
-        if ticks > super::controller::MAX_TICKS_PER_CALL {
-            return Err(StepRefusal::Discard(format!(
-                "step size {} s spans more ticks of the controller than the {} this FMU takes in one call; take steps of at most {} s",
-                crate::core::num::Num(h),
-                super::controller::MAX_TICKS_PER_CALL,
-                crate::core::num::Num(super::controller::MAX_TICKS_PER_CALL as f64 * clock.period)
-            )));
-        }
+        // Refused up front, before any piece is taken: the tick cap of the controller inside.
+        super::controller::ticks_within_cap(&self.controller.clock(), time, h).map_err(|r| prefixed("controller", r))?;
         let (mut controller, mut plant) = (self.controller.clone(), self.plant.clone());
         let (mut cs, mut ps) = (self.controller_store.clone(), self.plant_store.clone());
         let mut monitor = self.monitor;

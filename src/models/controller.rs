@@ -303,14 +303,7 @@ impl Model for ArmController {
     fn do_step(&mut self, store: &Store, time: f64, h: f64, exchange: &Exchange) -> Result<Option<StepWarning>, StepRefusal> {
         let clock = self.dynamic.clock;
         let period = self.config.sample_period;
-        let ticks = clock.ticks_in(time, h);
-        if ticks > MAX_TICKS_PER_CALL {
-            return Err(StepRefusal::Discard(format!(
-                "step size {} s spans more ticks of sample_period = {} s than the {MAX_TICKS_PER_CALL} this FMU takes \
-                 in one call; take steps of at most {} s",
-                Num(h), Num(period), Num(MAX_TICKS_PER_CALL as f64 * period)
-            )));
-        }
+        let ticks = ticks_within_cap(&clock, time, h)?;
         // Ticks must stay apart in double precision: at times this large they no longer would.
         if 4.0 * f64::EPSILON * (time + h).abs() > 0.25 * period {
             return Err(StepRefusal::Error(format!(
@@ -406,6 +399,20 @@ impl Model for ArmController {
         };
         Self::from_parts(store, dynamic)
     }
+}
+
+/// The ticks a step from `time` over `h` takes, or fmi2Discard naming the longest step when they
+/// are more than one call may take.
+pub(crate) fn ticks_within_cap(clock: &SampleClock, time: f64, h: f64) -> Result<u64, StepRefusal> {
+    let ticks = clock.ticks_in(time, h);
+    if ticks > MAX_TICKS_PER_CALL {
+        return Err(StepRefusal::Discard(format!(
+            "step size {} s spans more ticks of sample_period = {} s than the {MAX_TICKS_PER_CALL} this FMU takes \
+             in one call; take steps of at most {} s",
+            Num(h), Num(clock.period), Num(MAX_TICKS_PER_CALL as f64 * clock.period)
+        )));
+    }
+    Ok(ticks)
 }
 
 fn non_finite(time: f64, h: f64) -> StepRefusal {
