@@ -229,6 +229,7 @@ fn generate(model: &str, d: &Description, xml: &str, guid: &str) -> String {
     writeln!(w, "#[derive(Debug, Clone, PartialEq)]\npub struct Store {{ pub real: [f64; N_REAL], pub integer: [i32; N_INTEGER], pub boolean: [bool; N_BOOLEAN] }}").unwrap();
     writeln!(w, "impl Default for Store {{ fn default() -> Self {{ Store {{ real: START_REAL, integer: START_INTEGER, boolean: START_BOOLEAN }} }} }}").unwrap();
     writeln!(w, "impl ValueStore for Store {{").unwrap();
+    writeln!(w, "    fn description(&self) -> &'static ModelDescription {{ &DESCRIPTION }}").unwrap();
     writeln!(w, "    fn real(&self) -> &[f64] {{ &self.real }}\n    fn real_mut(&mut self) -> &mut [f64] {{ &mut self.real }}").unwrap();
     writeln!(w, "    fn integer(&self) -> &[i32] {{ &self.integer }}\n    fn integer_mut(&mut self) -> &mut [i32] {{ &mut self.integer }}").unwrap();
     writeln!(w, "    fn boolean(&self) -> &[bool] {{ &self.boolean }}\n    fn boolean_mut(&mut self) -> &mut [bool] {{ &mut self.boolean }}\n}}").unwrap();

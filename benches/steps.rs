@@ -19,7 +19,6 @@ use ftc_fmu::core::{Manipulator, Vector};
 use ftc_fmu::fmi2::*;
 use ftc_fmu::models::controller::ArmController;
 use ftc_fmu::models::plant::{ArmPlant, MAX_SUBSTEP};
-use ftc_fmu::models::Model;
 use std::ffi::CString;
 
 const H: f64 = 1e-3;
@@ -64,7 +63,7 @@ fn instantiate(guid: &str, name: &str, callbacks: &fmi2CallbackFunctions) -> fmi
     }
 }
 
-fn vr(d: &ftc_fmu::models::description::ModelDescription, names: &[&str]) -> Vec<u32> {
+fn vr(d: &ftc_fmu::fmu::description::ModelDescription, names: &[&str]) -> Vec<u32> {
     names.iter().map(|n| d.variables.iter().find(|v| v.name == *n).unwrap().value_reference).collect()
 }
 

@@ -7,6 +7,7 @@
 //! - [`fmi2`]: the C ABI, written once for both FMUs: state machine, argument checks, logging.
 
 pub mod core;
+pub mod fmu;
 pub mod fmi2;
 pub mod models;
 pub mod urdf;

@@ -6,7 +6,7 @@ use common::*;
 use fmi_sys::fmi2::*;
 use ftc_fmu::fmi2::testing;
 use ftc_fmu::fmi2::*;
-use ftc_fmu::models::description::Kind;
+use ftc_fmu::fmu::description::Kind;
 use proptest::prelude::*;
 use std::ptr;
 

@@ -142,7 +142,7 @@ fn unknown_references_and_wrong_types_are_named() {
     let law = Which::Controller.vr("law");
     assert_eq!(unsafe { fmi2GetReal(f.c, [law].as_ptr(), 1, v.as_mut_ptr()) }, ERROR);
     let m = last_message("rule3-type");
-    assert!(m.contains("fmi2GetReal: value reference 36 (law) is of type Integer, not Real: use the fmi2Get/fmi2Set functions for Integer"), "{m}");
+    assert!(m.contains("fmi2GetReal: value reference 36 (law) is of type Integer, not Real: use fmi2GetInteger/fmi2SetInteger for it"), "{m}");
     let f = Fmu::ready(Which::Controller, "rule3-type2");
     assert_eq!(unsafe { fmi2SetBoolean(f.c, [Which::Controller.vr("kp")].as_ptr(), 1, [1].as_ptr()) }, ERROR);
     assert!(last_message("rule3-type2").contains("(kp) is of type Real, not Boolean"));

@@ -7,7 +7,7 @@ use common::*;
 use fmi_sys::fmi2::*;
 use ftc_fmu::fmi2::testing;
 use ftc_fmu::fmi2::*;
-use ftc_fmu::models::description::{Causality, Kind};
+use ftc_fmu::fmu::description::{Causality, Kind};
 use proptest::prelude::*;
 use std::sync::mpsc;
 use std::time::Duration;
@@ -395,7 +395,7 @@ fn extreme(min: f64, max: f64) -> impl Strategy<Value = f64> {
     ]
 }
 
-fn settable(which: Which) -> Vec<&'static ftc_fmu::models::description::Variable> {
+fn settable(which: Which) -> Vec<&'static ftc_fmu::fmu::description::Variable> {
     which
         .description()
         .variables

@@ -10,7 +10,6 @@ use ftc_fmu::fmi2::*;
 use ftc_fmu::models::closed_loop::ArmClosedLoop;
 use ftc_fmu::models::controller::ArmController;
 use ftc_fmu::models::plant::ArmPlant;
-use ftc_fmu::models::Model;
 use std::ffi::CString;
 use std::ptr;
 

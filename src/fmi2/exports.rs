@@ -4,22 +4,21 @@
 //! Their safety contract is the FMI 2.0 standard's: pointers as the standard defines them.
 #![allow(clippy::missing_safety_doc)]
 
-use super::instance::{Failure, Instance, Outcome, Slave};
-use super::logger::{Category, Logger};
-use super::panics;
+use super::logger::Fmi2Sink;
 use super::state::{Function, State};
-use crate::models::closed_loop::ArmClosedLoop;
-use crate::models::controller::ArmController;
-use crate::models::pass_through::PassThrough;
-use crate::models::plant::ArmPlant;
-use crate::models::Model;
+use crate::fmu::instance::{Dialect, Failure, Outcome, Slave};
+use crate::fmu::logger::{Category, Logger};
+use crate::fmu::panics;
+use crate::fmu::status::Status;
+use crate::models::registry::{self, Component};
 use fmi_sys::fmi2::*;
 use std::any::Any;
 use std::ffi::{c_char, CStr};
 use std::ptr;
+use std::sync::Arc;
 
-/// What an `fmi2Component` points to.
-type Component = Box<dyn Slave>;
+/// What an `fmi2Component` points to: a [`Component`].
+const FMI2: Dialect = Dialect { prefix: "fmi2", types: ["Real", "Integer", "Boolean"], sets_stop_time: "fmi2SetupExperiment" };
 
 /// What an `fmi2FMUstate` points to.
 struct SavedState {
@@ -41,7 +40,7 @@ unsafe fn call(c: fmi2Component, function: Function, describe: impl FnOnce() -> 
     let outcome = panics::contain(|| {
         let state = component.state();
         if component.logger().enabled(Category::Calls) {
-            component.logger().log(fmi2Status_fmi2OK, Category::Calls, &format!("{} {} in state {}", function.name(), describe(), state.name()));
+            component.logger().log(Status::Ok, Category::Calls, &format!("{} {} in state {}", function.name(), describe(), state.name()));
         }
         if !function.allowed_in(state) {
             return Err(Failure::error(format!("illegal call in state {}", state.name())));
@@ -49,25 +48,25 @@ unsafe fn call(c: fmi2Component, function: Function, describe: impl FnOnce() -> 
         body(&mut **component)
     });
     match outcome {
-        Ok(Ok(status)) => status,
+        Ok(Ok(status)) => status as fmi2Status,
         Ok(Err(failure)) => {
             let category = Category::of_status(failure.status);
             component.logger().log(failure.status, category, &format!("{}: {}", function.name(), failure.message));
             match failure.status {
                 // Nothing leads out of Fatal, not even another error.
                 _ if component.state() == State::Fatal => {}
-                s if s == fmi2Status_fmi2Discard && function == Function::DoStep => component.set_state(State::StepFailed),
-                s if s == fmi2Status_fmi2Error => component.set_state(State::Error),
-                s if s == fmi2Status_fmi2Fatal => component.set_state(State::Fatal),
+                Status::Discard if function == Function::DoStep => component.set_state(State::StepFailed),
+                Status::Error => component.set_state(State::Error),
+                Status::Fatal => component.set_state(State::Fatal),
                 _ => {}
             }
-            failure.status
+            failure.status as fmi2Status
         }
         Err(panic) => {
             component.set_state(State::Fatal);
             let text = format!("{}: internal error, the instance is unusable: {panic}", function.name());
             // The logger is the host's code; if it panics too, only the status is left.
-            let _ = panics::contain(|| component.logger().log(fmi2Status_fmi2Fatal, Category::StatusFatal, &text));
+            let _ = panics::contain(|| component.logger().log(Status::Fatal, Category::StatusFatal, &text));
             fmi2Status_fmi2Fatal
         }
     }
@@ -119,17 +118,6 @@ pub extern "C" fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
 }
 
-/// The models this library serves, by GUID.
-fn instantiate_model(guid: &str, logger: Logger) -> Option<Component> {
-    match guid {
-        g if g == ArmController::DESCRIPTION.guid => Some(Box::new(Instance::<ArmController>::new(logger))),
-        g if g == ArmPlant::DESCRIPTION.guid => Some(Box::new(Instance::<ArmPlant>::new(logger))),
-        g if g == ArmClosedLoop::DESCRIPTION.guid => Some(Box::new(Instance::<ArmClosedLoop>::new(logger))),
-        g if g == PassThrough::DESCRIPTION.guid => Some(Box::new(Instance::<PassThrough>::new(logger))),
-        _ => None,
-    }
-}
-
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Instantiate(
     instance_name: fmi2String,
@@ -146,7 +134,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let functions = functions.as_ref()?;
         functions.logger?;
         let name = if instance_name.is_null() { c"" } else { CStr::from_ptr(instance_name) };
-        let logger = Logger::new(functions.logger, functions.componentEnvironment, name, logging_on != 0);
+        let sink = Fmi2Sink { callback: functions.logger, environment: functions.componentEnvironment };
+        let logger = Logger::new(Some(Arc::new(sink)), name, logging_on != 0);
         let refuse = |why: String| {
             logger.error(&format!("fmi2Instantiate: {why}"));
             None
@@ -161,14 +150,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
             return refuse("the GUID is NULL".into());
         }
         let guid = CStr::from_ptr(fmu_guid).to_string_lossy();
-        match instantiate_model(&guid, logger.clone()) {
-            Some(component) => Some(Box::into_raw(Box::new(component)) as fmi2Component),
-            None => refuse(format!(
-                "GUID {guid} is none of ArmController's {}, ArmPlant's {} or ArmClosedLoop's {}: the modelDescription.xml does not belong to this binary",
-                ArmController::DESCRIPTION.guid,
-                ArmPlant::DESCRIPTION.guid,
-                ArmClosedLoop::DESCRIPTION.guid
-            )),
+        match registry::instantiate(&guid, logger.clone(), &FMI2) {
+            Ok(component) => Some(Box::into_raw(Box::new(component)) as fmi2Component),
+            Err(why) => refuse(why),
         }
     });
     created.ok().flatten().unwrap_or(ptr::null_mut())
@@ -179,7 +163,7 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     if c.is_null() {
         return;
     }
-    let status = call(c, Function::FreeInstance, String::new, |_| Ok(fmi2Status_fmi2OK));
+    let status = call(c, Function::FreeInstance, String::new, |_| Ok(Status::Ok));
     if status == fmi2Status_fmi2OK {
         // The host's logger and environment may be gone now: dropping logs nothing.
         let _ = panics::contain(|| drop(Box::from_raw(c as *mut Component)));
@@ -199,7 +183,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, logging_on: fmi2B
             texts.push(CStr::from_ptr(p).to_string_lossy().into_owned());
         }
         s.logger_mut().set_debug_logging(logging_on != 0, texts.iter().map(String::as_str)).map_err(Failure::error)?;
-        Ok(fmi2Status_fmi2OK)
+        Ok(Status::Ok)
     })
 }
 
@@ -264,7 +248,7 @@ pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueRef
         let vr = slice(vr, n, "vr[]")?;
         slice_mut(value, n, "value[]")?;
         match vr.first() {
-            None => Ok(fmi2Status_fmi2OK),
+            None => Ok(Status::Ok),
             Some(r) => Err(Failure::error(format!("unknown value reference {r}: these models have no String variables"))),
         }
     })
@@ -291,7 +275,7 @@ pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueRef
         let vr = slice(vr, n, "vr[]")?;
         slice(value, n, "value[]")?;
         match vr.first() {
-            None => Ok(fmi2Status_fmi2OK),
+            None => Ok(Status::Ok),
             Some(r) => Err(Failure::error(format!("unknown value reference {r}: these models have no String variables"))),
         }
     })
@@ -317,7 +301,7 @@ unsafe fn put_state(slot: &mut fmi2FMUstate, saved: SavedState) -> Outcome {
         Some(_) => return Err(Failure::error("*FMUstate holds a state of another model; pass NULL to get a new one")),
         None => *slot = Box::into_raw(Box::new(saved)) as fmi2FMUstate,
     }
-    Ok(fmi2Status_fmi2OK)
+    Ok(Status::Ok)
 }
 
 unsafe fn saved<'a>(s: &dyn Slave, state: fmi2FMUstate) -> Result<&'a SavedState, Failure> {
@@ -341,12 +325,12 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUs
     call(c, Function::FreeFMUstate, String::new, |s| {
         let slot = state.as_mut().ok_or_else(|| Failure::error("FMUstate is NULL"))?;
         if slot.is_null() {
-            return Ok(fmi2Status_fmi2OK);
+            return Ok(Status::Ok);
         }
         saved(s, *slot)?;
         drop(Box::from_raw(*slot as *mut SavedState));
         *slot = ptr::null_mut();
-        Ok(fmi2Status_fmi2OK)
+        Ok(Status::Ok)
     })
 }
 
@@ -355,7 +339,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, state: fmi
     call(c, Function::SerializedFMUstateSize, String::new, |s| {
         let size = size.as_mut().ok_or_else(|| Failure::error("size is NULL"))?;
         *size = s.serialize(&*saved(s, state)?.simulation)?.len();
-        Ok(fmi2Status_fmi2OK)
+        Ok(Status::Ok)
     })
 }
 
@@ -368,7 +352,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, state: fmi2FMUs
         }
         let out = slice_mut(bytes as *mut u8, encoded.len(), "serializedState[]")?;
         out.copy_from_slice(&encoded);
-        Ok(fmi2Status_fmi2OK)
+        Ok(Status::Ok)
     })
 }
 
@@ -471,7 +455,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, kind: fmi2StatusKin
             return status_does_not_apply(kind, "fmi2GetRealStatus");
         }
         *value.as_mut().ok_or_else(|| Failure::error("value is NULL"))? = s.time();
-        Ok(fmi2Status_fmi2OK)
+        Ok(Status::Ok)
     })
 }
 
@@ -488,7 +472,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, kind: fmi2Status
         }
         // The models never ask the master to end the simulation.
         *value.as_mut().ok_or_else(|| Failure::error("value is NULL"))? = 0;
-        Ok(fmi2Status_fmi2OK)
+        Ok(Status::Ok)
     })
 }
 
@@ -553,7 +537,7 @@ pub mod testing {
     ///
     /// # Safety
     /// `c` is NULL or a live pointer from `fmi2Instantiate`.
-    pub unsafe fn guarded(c: fmi2Component, function: Function, body: impl FnOnce() -> fmi2Status) -> fmi2Status {
+    pub unsafe fn guarded(c: fmi2Component, function: Function, body: impl FnOnce() -> Status) -> fmi2Status {
         call(c, function, String::new, |_| Ok(body()))
     }
 }

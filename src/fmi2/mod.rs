@@ -1,10 +1,7 @@
-//! The FMI 2.0 co-simulation C ABI, written once for both models.
+//! The FMI 2.0 co-simulation C ABI: a thin shell over [`crate::fmu`], written once for all models.
 
 mod exports;
-pub mod instance;
 pub mod logger;
-mod panics;
-mod serialize;
 pub mod state;
 
 pub use exports::*;

@@ -2,51 +2,7 @@
 //! in one table: for every function, the states in which it may be called. No exported function
 //! carries rules of its own.
 
-/// The states of a co-simulation slave.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[repr(u16)]
-pub enum State {
-    StartAndEnd = 1 << 0,
-    Instantiated = 1 << 1,
-    InitializationMode = 1 << 2,
-    StepComplete = 1 << 3,
-    StepInProgress = 1 << 4,
-    StepFailed = 1 << 5,
-    StepCanceled = 1 << 6,
-    Terminated = 1 << 7,
-    Error = 1 << 8,
-    Fatal = 1 << 9,
-}
-
-impl State {
-    pub const ALL: [State; 10] = [
-        State::StartAndEnd,
-        State::Instantiated,
-        State::InitializationMode,
-        State::StepComplete,
-        State::StepInProgress,
-        State::StepFailed,
-        State::StepCanceled,
-        State::Terminated,
-        State::Error,
-        State::Fatal,
-    ];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            State::StartAndEnd => "StartAndEnd",
-            State::Instantiated => "Instantiated",
-            State::InitializationMode => "InitializationMode",
-            State::StepComplete => "StepComplete",
-            State::StepInProgress => "StepInProgress",
-            State::StepFailed => "StepFailed",
-            State::StepCanceled => "StepCanceled",
-            State::Terminated => "Terminated",
-            State::Error => "Error",
-            State::Fatal => "Fatal",
-        }
-    }
-}
+pub use crate::fmu::lifecycle::State;
 
 use State::*;
 
@@ -173,6 +129,13 @@ mod tests {
     fn nothing_but_free_is_allowed_after_fatal() {
         for f in Function::all() {
             assert_eq!(f.allowed_in(State::Fatal), f == Function::FreeInstance, "{}", f.name());
+        }
+    }
+
+    #[test]
+    fn saving_follows_the_table() {
+        for s in State::ALL {
+            assert_eq!(Function::GetFMUstate.allowed_in(s), s.can_be_saved(), "{}", s.name());
         }
     }
 

@@ -4,16 +4,16 @@
 //! sample period inside each communication step. A master that only wants the loop's answer
 //! steps it coarsely and pays for no FMI call per tick.
 
-use super::codec::{StateReader, StateWriter};
+use crate::fmu::codec::{StateReader, StateWriter};
 use super::controller::{variables as c, ArmController};
 use super::plant::{variables as p, ArmPlant};
-use super::{Exchange, Model, StepRefusal, StepWarning};
+use crate::fmu::model::{Exchange, Model, StepRefusal, StepWarning};
 use crate::core::monitor::{Monitor, MonitorSettings};
 use crate::core::Vector;
-use crate::models::description::*;
+use crate::fmu::description::*;
 
 pub mod variables {
-    use crate::models::description::*;
+    use crate::fmu::description::*;
     include!(concat!(env!("OUT_DIR"), "/ArmClosedLoop_variables.rs"));
     include!(concat!(env!("OUT_DIR"), "/ArmClosedLoop_wiring.rs"));
 }
@@ -121,9 +121,12 @@ impl ArmClosedLoop {
 
 }
 
+impl ArmClosedLoop {
+    pub const DESCRIPTION: &'static ModelDescription = &variables::DESCRIPTION;
+}
+
 impl Model for ArmClosedLoop {
     type Store = Store;
-    const DESCRIPTION: &'static ModelDescription = &variables::DESCRIPTION;
 
     fn check(store: &Store) -> Result<(), String> {
         let (cs, ps) = split(store);

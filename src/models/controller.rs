@@ -9,8 +9,9 @@
 //! command of the last tick is held. A step runs the ticks in [t, t + h): one forward-Euler step
 //! of the observer each, with q and the torque the plant receives (`tau` at t) held.
 
-use super::codec::{StateReader, StateWriter};
-use super::{pair, torque_limit, two_link_arm, Exchange, Model, StepRefusal, StepWarning};
+use crate::fmu::codec::{StateReader, StateWriter};
+use super::{pair, torque_limit, two_link_arm};
+use crate::fmu::model::{Exchange, Model, StepRefusal, StepWarning};
 use crate::core::arm2::TwoLinkArm;
 use crate::core::control::{Command, ControlLaw, Controller, LowPass, TrackingGains};
 use crate::core::eso::{EsoGains, EsoState};
@@ -18,11 +19,11 @@ use crate::core::num::Num;
 use crate::core::sampled::SampleClock;
 use crate::core::trajectory::{PaperTrajectory, Ramp, Reference, Trajectory};
 use crate::core::Vector;
-use crate::models::description::*;
+use crate::fmu::description::*;
 use std::cell::Cell;
 
 pub mod variables {
-    use crate::models::description::*;
+    use crate::fmu::description::*;
     include!(concat!(env!("OUT_DIR"), "/ArmController_variables.rs"));
 }
 use variables::{boolean, integer, real, Store};
@@ -232,9 +233,12 @@ impl ArmController {
     }
 }
 
+impl ArmController {
+    pub const DESCRIPTION: &'static ModelDescription = &variables::DESCRIPTION;
+}
+
 impl Model for ArmController {
     type Store = Store;
-    const DESCRIPTION: &'static ModelDescription = &variables::DESCRIPTION;
 
     fn check(store: &Store) -> Result<(), String> {
         configure(store).map(|_| ())

@@ -1,12 +1,12 @@
 //! The PassThrough FMU: y[i] = u[(i − 1) mod 2 + 1]. It does no work, so a master that drives two
 //! of them in the arm loop's call pattern measures its own overhead (bench/closed_loop.py).
 
-use super::codec::{StateReader, StateWriter};
-use super::{Exchange, Model, StepRefusal, StepWarning};
-use crate::models::description::*;
+use crate::fmu::codec::{StateReader, StateWriter};
+use crate::fmu::model::{Exchange, Model, StepRefusal, StepWarning};
+use crate::fmu::description::*;
 
 pub mod variables {
-    use crate::models::description::*;
+    use crate::fmu::description::*;
     include!(concat!(env!("OUT_DIR"), "/PassThrough_variables.rs"));
 }
 use variables::{real, Store};
@@ -14,9 +14,12 @@ use variables::{real, Store};
 #[derive(Debug, Clone, PartialEq)]
 pub struct PassThrough;
 
+impl PassThrough {
+    pub const DESCRIPTION: &'static ModelDescription = &variables::DESCRIPTION;
+}
+
 impl Model for PassThrough {
     type Store = Store;
-    const DESCRIPTION: &'static ModelDescription = &variables::DESCRIPTION;
 
     fn check(_: &Store) -> Result<(), String> {
         Ok(())

@@ -1,18 +1,19 @@
 //! The ArmPlant FMU: the paper's 2-DOF arm with friction, disturbance and the two fault profiles,
 //! integrated by RK4 substeps between communication points with the torque held.
 
-use super::codec::{StateReader, StateWriter};
-use super::{pair, torque_limit, two_link_arm, Exchange, Model, StepRefusal, StepWarning};
+use crate::fmu::codec::{StateReader, StateWriter};
+use super::{pair, torque_limit, two_link_arm};
+use crate::fmu::model::{Exchange, Model, StepRefusal, StepWarning};
 use crate::core::arm2::TwoLinkArm;
 use crate::core::plant::{ArmState, Plant, PlantError};
 use crate::core::sensor::{clip, NoiseSource, PositionSensor};
 use crate::core::uncertainty::{FaultTiming, PaperFault, PaperUncertainty, Uncertainty};
 use crate::core::num::{Num, Nums};
 use crate::core::Vector;
-use crate::models::description::*;
+use crate::fmu::description::*;
 
 pub mod variables {
-    use crate::models::description::*;
+    use crate::fmu::description::*;
     include!(concat!(env!("OUT_DIR"), "/ArmPlant_variables.rs"));
 }
 use variables::{boolean, integer, real, Store};
@@ -108,9 +109,12 @@ impl ArmPlant {
     }
 }
 
+impl ArmPlant {
+    pub const DESCRIPTION: &'static ModelDescription = &variables::DESCRIPTION;
+}
+
 impl Model for ArmPlant {
     type Store = Store;
-    const DESCRIPTION: &'static ModelDescription = &variables::DESCRIPTION;
 
     fn check(store: &Store) -> Result<(), String> {
         configure(store).map(|_| ())

@@ -8,7 +8,6 @@ use ftc_fmu::fmi2::*;
 use ftc_fmu::models::closed_loop::ArmClosedLoop;
 use ftc_fmu::models::controller::ArmController;
 use ftc_fmu::models::plant::ArmPlant;
-use ftc_fmu::models::Model;
 use std::ffi::CString;
 use std::sync::{Mutex, Once};
 
@@ -256,10 +255,10 @@ impl Crafted {
 
 impl Which {
     /// The variable of this name (its store slot, kind, range).
-    pub fn variable(self, name: &str) -> &'static ftc_fmu::models::description::Variable {
+    pub fn variable(self, name: &str) -> &'static ftc_fmu::fmu::description::Variable {
         self.description().variables.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}"))
     }
-    pub fn description(self) -> &'static ftc_fmu::models::description::ModelDescription {
+    pub fn description(self) -> &'static ftc_fmu::fmu::description::ModelDescription {
         match self {
             Which::Controller => ArmController::DESCRIPTION,
             Which::Plant => ArmPlant::DESCRIPTION,

@@ -14,10 +14,9 @@ mod ssp;
 
 use ftc_fmu::models::closed_loop::ArmClosedLoop;
 use ftc_fmu::models::controller::ArmController;
-use ftc_fmu::models::description::{Causality, Kind, ModelDescription};
+use ftc_fmu::fmu::description::{Causality, Kind, ModelDescription};
 use ftc_fmu::models::pass_through::PassThrough;
 use ftc_fmu::models::plant::ArmPlant;
-use ftc_fmu::models::Model;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use zip::write::SimpleFileOptions;

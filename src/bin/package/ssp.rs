@@ -20,9 +20,8 @@
 //! removes the archive of the run before).
 
 use ftc_fmu::models::controller::ArmController;
-use ftc_fmu::models::description::{Causality, Kind, ModelDescription, Variable};
+use ftc_fmu::fmu::description::{Causality, Kind, ModelDescription, Variable};
 use ftc_fmu::models::plant::ArmPlant;
-use ftc_fmu::models::Model;
 use std::fmt::Write as _;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};

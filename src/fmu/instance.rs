@@ -1,32 +1,33 @@
-//! One FMU instance: the generic glue between the C ABI and a [`Model`]. Values are checked
-//! here against the variable table; the model sees only values it accepted.
+//! One FMU instance: the generic glue between an FMI shell and a [`Model`], the same for every
+//! FMI version. Values are checked here against the variable table; the model sees only values
+//! it accepted.
 
+use super::description::{Causality, Kind, ModelDescription, ValueStore, Variability, Variable};
+use super::lifecycle::State;
 use super::logger::{Category, Logger};
-use super::state::State;
-use crate::models::description::{Causality, Kind, ValueStore, Variability, Variable};
-use crate::models::{Exchange, Model, StepRefusal, StepWarning};
+use super::model::{Exchange, Model, StepRefusal, StepWarning};
+use super::status::Status;
 use crate::core::num::Num;
-use fmi_sys::fmi2::{fmi2Status, fmi2Status_fmi2Discard, fmi2Status_fmi2Error, fmi2Status_fmi2OK, fmi2Status_fmi2Warning};
 use std::any::Any;
 
 /// A call that did not succeed: the status to return and what to tell the user.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Failure {
-    pub status: fmi2Status,
+    pub status: Status,
     pub message: String,
 }
 
 impl Failure {
     pub fn error(message: impl Into<String>) -> Failure {
-        Failure { status: fmi2Status_fmi2Error, message: message.into() }
+        Failure { status: Status::Error, message: message.into() }
     }
     pub fn discard(message: impl Into<String>) -> Failure {
-        Failure { status: fmi2Status_fmi2Discard, message: message.into() }
+        Failure { status: Status::Discard, message: message.into() }
     }
 }
 
-pub type Outcome = Result<fmi2Status, Failure>;
-const OK: Outcome = Ok(fmi2Status_fmi2OK);
+pub type Outcome = Result<Status, Failure>;
+const OK: Outcome = Ok(Status::Ok);
 
 /// Relative tolerance for comparing communication points, for the rounding of t + h; never
 /// more than `STEP_FRACTION` of the step, so that it cannot swallow whole samples at large t.
@@ -78,17 +79,41 @@ pub struct Simulation<M: Model> {
 }
 
 impl<M: Model> Simulation<M> {
-    fn instantiated() -> Self {
-        let store = M::Store::default();
-        // The XML's start values are a valid model: tests/fmi_conformance.rs instantiates each.
-        let model = M::initial(&store, 0.0).expect("the start values of the model description are valid");
-        Simulation { state: State::Instantiated, model, store, time: 0.0, stop_time: None, outputs_stale: true, exchange: Exchange::default() }
+    /// A new instance holding the start values `store`; None if they are no valid model.
+    fn instantiated(store: M::Store) -> Result<Self, String> {
+        let model = M::initial(&store, 0.0)?;
+        Ok(Simulation { state: State::Instantiated, model, store, time: 0.0, stop_time: None, outputs_stale: true, exchange: Exchange::default() })
+    }
+}
+
+/// How an FMI version names what this layer talks about in its messages.
+#[derive(Debug)]
+pub struct Dialect {
+    /// "fmi2", "fmi3": the prefix of the function names.
+    pub prefix: &'static str,
+    /// The names of the Real, Integer and Boolean types (FMI 3.0: Float64, Int32, Boolean).
+    pub types: [&'static str; 3],
+    /// The function that sets the stop time.
+    pub sets_stop_time: &'static str,
+}
+
+impl Dialect {
+    fn type_name(&self, kind: Kind) -> &'static str {
+        match kind {
+            Kind::Real => self.types[0],
+            Kind::Integer => self.types[1],
+            Kind::Boolean => self.types[2],
+            Kind::Enumeration => "Enumeration",
+        }
     }
 }
 
 pub struct Instance<M: Model> {
     pub logger: Logger,
+    dialect: &'static Dialect,
     pub sim: Simulation<M>,
+    /// The start values, for a reset.
+    start: M::Store,
 }
 
 /// The type-erased face of an instance that the exported functions call.
@@ -97,7 +122,10 @@ pub trait Slave: Send {
     fn logger_mut(&mut self) -> &mut Logger;
     fn state(&self) -> State;
     fn set_state(&mut self, state: State);
-    fn guid(&self) -> &'static str;
+    fn description(&self) -> &'static ModelDescription;
+    fn guid(&self) -> &'static str {
+        self.description().guid
+    }
     fn time(&self) -> f64;
     fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Outcome;
     fn enter_initialization_mode(&mut self) -> Outcome;
@@ -118,31 +146,39 @@ pub trait Slave: Send {
 }
 
 impl<M: Model> Instance<M> {
-    pub fn new(logger: Logger) -> Self {
-        Instance { logger, sim: Simulation::instantiated() }
+    /// An instance starting from the values `start`, or why they are no valid model (the start
+    /// values of every shipped description are: tests/fmi_conformance.rs instantiates each).
+    pub fn new(logger: Logger, dialect: &'static Dialect, start: M::Store) -> Result<Self, String> {
+        Ok(Instance { logger, dialect, sim: Simulation::instantiated(start.clone())?, start })
     }
 
-    fn lookup(vr: u32) -> Result<&'static Variable, Failure> {
-        (M::DESCRIPTION.variable)(vr).ok_or_else(|| {
-            Failure::error(format!("unknown value reference {vr} (the model {} has no such variable)", M::DESCRIPTION.model_identifier))
+    fn lookup(&self, vr: u32) -> Result<&'static Variable, Failure> {
+        let d = self.sim.store.description();
+        (d.variable)(vr).ok_or_else(|| {
+            Failure::error(format!("unknown value reference {vr} (the model {} has no such variable)", d.model_identifier))
         })
     }
 
     /// The variable behind `vr`, if it is of a kind that the `access` functions (Real, Integer
     /// or Boolean) serve.
-    fn lookup_kind(vr: u32, access: Kind) -> Result<&'static Variable, Failure> {
-        let v = Self::lookup(vr)?;
+    fn lookup_kind(&self, vr: u32, access: Kind) -> Result<&'static Variable, Failure> {
+        let v = self.lookup(vr)?;
         let served_by = |k: Kind| match k {
             Kind::Real => Kind::Real,
             Kind::Integer | Kind::Enumeration => Kind::Integer,
             Kind::Boolean => Kind::Boolean,
         };
         if served_by(v.kind) != access {
+            let (d, served) = (self.dialect, served_by(v.kind));
             return Err(Failure::error(format!(
-                "value reference {vr} ({}) is of type {:?}, not {access:?}: use the fmi2Get/fmi2Set functions for {:?}",
+                "value reference {vr} ({}) is of type {}, not {}: use {}Get{}/{}Set{} for it",
                 v.name,
-                v.kind,
-                served_by(v.kind)
+                d.type_name(v.kind),
+                d.type_name(access),
+                d.prefix,
+                d.type_name(served),
+                d.prefix,
+                d.type_name(served),
             )));
         }
         Ok(v)
@@ -163,7 +199,7 @@ impl<M: Model> Instance<M> {
         self.refresh_outputs()?;
         // On a refused reference the values already written are undefined, as the standard allows.
         for (o, &r) in out.iter_mut().zip(vr) {
-            let v = Self::lookup_kind(r, access)?;
+            let v = self.lookup_kind(r, access)?;
             *o = read(&self.sim.store, v.slot);
             self.sim.exchange.outputs_read |= v.causality == Causality::Output;
         }
@@ -215,10 +251,11 @@ impl<M: Model> Instance<M> {
     /// and parameters are checked finite before they are stored.
     fn outputs_finite(store: &M::Store) -> Result<(), Failure> {
         let reals = store.real();
-        if M::DESCRIPTION.computed_reals.iter().all(|&slot| reals[slot].is_finite()) {
+        let d = store.description();
+        if d.computed_reals.iter().all(|&slot| reals[slot].is_finite()) {
             return Ok(());
         }
-        let v = M::DESCRIPTION.variables.iter().find(|v| v.kind == Kind::Real && !reals[v.slot].is_finite()).expect("a non-finite Real");
+        let v = d.variables.iter().find(|v| v.kind == Kind::Real && !reals[v.slot].is_finite()).expect("a non-finite Real");
         Err(Failure::error(format!("rejected: with these values the output {} would be {}", v.name, Num(reals[v.slot]))))
     }
 
@@ -237,7 +274,7 @@ impl<M: Model> Instance<M> {
         let mut slots = [0usize; IN_PLACE];
         let mut feeds_through = false;
         for (i, (&r, &value)) in vr.iter().zip(values).enumerate() {
-            let v = match Self::lookup_kind(r, access) {
+            let v = match self.lookup_kind(r, access) {
                 Ok(v) => v,
                 Err(e) => return Some(Err(e)),
             };
@@ -296,7 +333,7 @@ impl<M: Model> Instance<M> {
         let mut exchange = self.sim.exchange;
         let (mut retune, mut feeds_through) = (false, false);
         for (&r, &value) in vr.iter().zip(values) {
-            let v = Self::lookup_kind(r, access)?;
+            let v = self.lookup_kind(r, access)?;
             self.check_settable(v, as_f64(value))?;
             if v.causality == Causality::Input {
                 exchange.record_input(as_f64(read(&tentative, v.slot)) != as_f64(value));
@@ -352,8 +389,8 @@ impl<M: Model> Slave for Instance<M> {
     fn set_state(&mut self, state: State) {
         self.sim.state = state;
     }
-    fn guid(&self) -> &'static str {
-        M::DESCRIPTION.guid
+    fn description(&self) -> &'static ModelDescription {
+        self.sim.store.description()
     }
     fn time(&self) -> f64 {
         self.sim.time
@@ -391,7 +428,7 @@ impl<M: Model> Slave for Instance<M> {
     }
 
     fn reset(&mut self) -> Outcome {
-        self.sim = Simulation::instantiated();
+        self.sim = Simulation::instantiated(self.start.clone()).map_err(|why| Failure::error(format!("rejected: {why}")))?;
         OK
     }
 
@@ -441,9 +478,10 @@ impl<M: Model> Slave for Instance<M> {
             // A master that adds up its steps lands near, not on, its stop time: within rounding.
             if t + h > stop && (t + h - stop) > TIME_TOLERANCE * stop.abs().max(1.0) {
                 return Err(Failure::error(format!(
-                    "a step to t = {} passes the stop time {} set by fmi2SetupExperiment",
+                    "a step to t = {} passes the stop time {} set by {}",
                     Num(t + h),
-                    Num(stop)
+                    Num(stop),
+                    self.dialect.sets_stop_time
                 )));
             }
         }
@@ -461,8 +499,8 @@ impl<M: Model> Slave for Instance<M> {
         match warning {
             None => OK,
             Some(StepWarning(why)) => {
-                self.logger.log(fmi2Status_fmi2Warning, Category::StatusWarning, &format!("fmi2DoStep: {why}"));
-                Ok(fmi2Status_fmi2Warning)
+                self.logger.log(Status::Warning, Category::StatusWarning, &format!("{}DoStep: {why}", self.dialect.prefix));
+                Ok(Status::Warning)
             }
         }
     }
@@ -474,7 +512,7 @@ impl<M: Model> Slave for Instance<M> {
     fn restore(&mut self, snapshot: &(dyn Any + Send)) -> Outcome {
         let sim = snapshot
             .downcast_ref::<Simulation<M>>()
-            .ok_or_else(|| Failure::error(format!("the FMU state was not made by an {} instance", M::DESCRIPTION.model_identifier)))?;
+            .ok_or_else(|| Failure::error(format!("the FMU state was not made by an {} instance", self.description().model_identifier)))?;
         self.sim = sim.clone();
         OK
     }
@@ -482,11 +520,11 @@ impl<M: Model> Slave for Instance<M> {
     fn serialize(&self, snapshot: &(dyn Any + Send)) -> Result<Vec<u8>, Failure> {
         let sim = snapshot
             .downcast_ref::<Simulation<M>>()
-            .ok_or_else(|| Failure::error(format!("the FMU state was not made by an {} instance", M::DESCRIPTION.model_identifier)))?;
+            .ok_or_else(|| Failure::error(format!("the FMU state was not made by an {} instance", self.description().model_identifier)))?;
         Ok(super::serialize::encode(sim))
     }
 
     fn deserialize(&self, bytes: &[u8]) -> Result<Box<dyn Any + Send>, Failure> {
-        super::serialize::decode::<M>(bytes).map(|sim| Box::new(sim) as Box<dyn Any + Send>).map_err(Failure::error)
+        super::serialize::decode::<M>(bytes, &self.start).map(|sim| Box::new(sim) as Box<dyn Any + Send>).map_err(Failure::error)
     }
 }

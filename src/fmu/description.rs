@@ -1,4 +1,6 @@
-//! The types of the variable tables that build.rs generates from modelDescription/*.xml.
+//! A model's interface: its variables and what the FMI layers need to know of them. The paper's
+//! models get theirs from build.rs (static tables); a robot from a URDF builds its own at
+//! instantiation, of the same types.
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Kind {
@@ -62,7 +64,9 @@ pub struct ModelDescription {
 }
 
 /// Typed slices of a model's generated value store, for the model-independent FMI layer.
-pub trait ValueStore: Clone + Default + Send + 'static {
+pub trait ValueStore: Clone + Send + 'static {
+    /// The interface these values belong to.
+    fn description(&self) -> &'static ModelDescription;
     fn real(&self) -> &[f64];
     fn real_mut(&mut self) -> &mut [f64];
     fn integer(&self) -> &[i32];

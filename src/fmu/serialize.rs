@@ -12,13 +12,12 @@
 //! checksum   u32       CRC-32 of every byte before it
 //! ```
 
+use super::codec::{StateReader as Reader, StateWriter};
+use super::description::{Causality, Kind, ValueStore};
 use super::instance::{check_value, Simulation};
-use super::state::{Function, State};
+use super::lifecycle::State;
+use super::model::{Exchange, Model};
 use crate::core::num::Num;
-use crate::models::description::{Causality, Kind};
-use crate::models::codec::{StateReader as Reader, StateWriter};
-use crate::models::description::ValueStore;
-use crate::models::{Exchange, Model};
 
 const MAGIC: &[u8; 8] = b"FTCFMUS\0";
 pub const FORMAT_VERSION: u16 = 2;
@@ -44,7 +43,7 @@ pub fn encode<M: Model>(sim: &Simulation<M>) -> Vec<u8> {
     payload.extend((dynamic.0.len() as u32).to_le_bytes());
     payload.extend(dynamic.0);
 
-    let guid = M::DESCRIPTION.guid.as_bytes();
+    let guid = sim.store.description().guid.as_bytes();
     let mut out = Vec::with_capacity(payload.len() + guid.len() + 24);
     out.extend(MAGIC);
     out.extend(FORMAT_VERSION.to_le_bytes());
@@ -65,7 +64,10 @@ fn count(r: &mut Reader, expected: usize, what: &str) -> Result<(), String> {
     Ok(())
 }
 
-pub fn decode<M: Model>(bytes: &[u8]) -> Result<Simulation<M>, String> {
+/// The simulation these bytes hold, for an instance whose start values are `start` (which say
+/// the model, its interface and the counts of its values).
+pub fn decode<M: Model>(bytes: &[u8], start: &M::Store) -> Result<Simulation<M>, String> {
+    let description = start.description();
     if bytes.len() < MAGIC.len() + 4 || &bytes[..MAGIC.len()] != MAGIC {
         return Err("these bytes are not a serialized ftc-fmu state (bad magic)".into());
     }
@@ -78,12 +80,12 @@ pub fn decode<M: Model>(bytes: &[u8]) -> Result<Simulation<M>, String> {
     }
     let guid_len = r.u16("the GUID length")? as usize;
     let guid = r.take(guid_len, "the GUID")?;
-    if guid != M::DESCRIPTION.guid.as_bytes() {
+    if guid != description.guid.as_bytes() {
         return Err(format!(
             "the serialized FMU state belongs to another model (GUID {}), not {} {}",
             String::from_utf8_lossy(guid),
-            M::DESCRIPTION.model_identifier,
-            M::DESCRIPTION.guid
+            description.model_identifier,
+            description.guid
         ));
     }
     let length = r.u32("the payload length")? as usize;
@@ -107,7 +109,7 @@ pub fn decode<M: Model>(bytes: &[u8]) -> Result<Simulation<M>, String> {
         return Err(format!("the serialized FMU state has unknown exchange flags {bits}"));
     }
     let exchange = Exchange { inputs_set: bits & 1 != 0, outputs_read: bits & 2 != 0, input_changed_after_read: bits & 4 != 0 };
-    let mut store = M::Store::default();
+    let mut store = start.clone();
     count(&mut r, store.real().len(), "Real values")?;
     for x in store.real_mut() {
         *x = r.f64("the Real values")?;
@@ -129,13 +131,13 @@ pub fn decode<M: Model>(bytes: &[u8]) -> Result<Simulation<M>, String> {
     if !time.is_finite() || (has_stop && !(stop.is_finite() && time - stop <= 1e-9 * stop.abs().max(1.0))) {
         return Err(format!("the serialized FMU state holds an invalid time {} or stop time {}", Num(time), Num(stop)));
     }
-    // Only the states in which fmi2GetFMUstate may be called can have been saved; any other
+    // Only the states in which an FMU state may be taken can have been saved; any other
     // (StartAndEnd, StepInProgress, Fatal) would leave the instance unfreeable or stuck.
-    if !Function::GetFMUstate.allowed_in(state) {
+    if !state.can_be_saved() {
         return Err(format!("the serialized FMU state claims the instance state {}, in which no state can be saved", state.name()));
     }
     // Every value as strictly as a set of it: finite, in its declared range, a valid selector.
-    for v in M::DESCRIPTION.variables {
+    for v in description.variables {
         let value = match v.kind {
             Kind::Real => store.real()[v.slot],
             Kind::Integer | Kind::Enumeration => store.integer()[v.slot] as f64,
@@ -158,9 +160,9 @@ pub fn decode<M: Model>(bytes: &[u8]) -> Result<Simulation<M>, String> {
     if matches!(state, State::InitializationMode | State::StepComplete) && !outputs_stale {
         let mut outputs = store.clone();
         model.update_outputs(&mut outputs, time, &exchange);
-        if let Some(v) = M::DESCRIPTION.computed_reals.iter().find_map(|&slot| {
+        if let Some(v) = description.computed_reals.iter().find_map(|&slot| {
             let x = outputs.real()[slot];
-            (!x.is_finite()).then(|| M::DESCRIPTION.variables.iter().find(|v| v.kind == Kind::Real && v.slot == slot))
+            (!x.is_finite()).then(|| description.variables.iter().find(|v| v.kind == Kind::Real && v.slot == slot))
         }).flatten() {
             return Err(format!("the serialized FMU state is rejected: with its values the output {} would be {}", v.name, Num(outputs.real()[v.slot])));
         }
