@@ -164,6 +164,11 @@ fn generate(model: &str, d: &Description, xml: &str, guid: &str) -> String {
             (_, Some(s)) => s.clone(),
             (_, None) => "0".into(),
         };
+        let start_value = match store {
+            "real" => start.clone(),
+            "boolean" => if start == "true" { "1.0".into() } else { "0.0".into() },
+            _ => format!("{start}.0"),
+        };
         starts.entry(store).or_default().push(start);
         let bound = |s: &Option<String>, default: &str| s.as_deref().map(f64_literal).unwrap_or_else(|| default.into());
         let (min, max, items) = if v.kind == "Enumeration" {
@@ -194,7 +199,7 @@ fn generate(model: &str, d: &Description, xml: &str, guid: &str) -> String {
         };
         writeln!(
             table,
-            "    Variable {{ name: {}, value_reference: {}, kind: Kind::{kind}, slot: {slot}, causality: Causality::{causality}, variability: Variability::{variability}, min: {min}, max: {max}, items: {items}, feeds_through: {direct}, unit: {}, description: {} }},",
+            "    Variable {{ name: {}, value_reference: {}, kind: Kind::{kind}, slot: {slot}, causality: Causality::{causality}, variability: Variability::{variability}, min: {min}, max: {max}, items: {items}, feeds_through: {direct}, start: {start_value}, unit: {}, description: {} }},",
             rust_str(&v.name),
             v.value_reference,
             rust_str(v.unit.as_deref().unwrap_or("")),

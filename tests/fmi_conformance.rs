@@ -472,3 +472,15 @@ fn eight_parallel_instance_pairs_equal_sequential_runs_bit_for_bit() {
     assert_eq!(parallel, sequential);
     assert_ne!(sequential[0], sequential[1]);
 }
+
+/// fmi2Instantiate reads the resource location as the URI the standard says it is.
+#[test]
+fn resource_locations_are_read_as_file_uris() {
+    use ftc_fmu::fmi2::testing::resource_path;
+    use std::path::PathBuf;
+    assert_eq!(resource_path("file:///tmp/fmu/resources"), Some(PathBuf::from("/tmp/fmu/resources")));
+    assert_eq!(resource_path("file:/tmp/fmu/resources/"), Some(PathBuf::from("/tmp/fmu/resources/")));
+    assert_eq!(resource_path("file://localhost/tmp/a%20b"), Some(PathBuf::from("/tmp/a b")));
+    assert_eq!(resource_path("file:///C:/Temp/fmu"), Some(PathBuf::from("C:/Temp/fmu")));
+    assert_eq!(resource_path("http://example.com/r"), None);
+}

@@ -118,12 +118,41 @@ pub extern "C" fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
 }
 
+/// The folder a `file:` URI names (FMI 2.0 gives the resource location as a URI: `file:///a/b`,
+/// `file:/a/b`, percent-escaped; on Windows `file:///C:/a`). None for other schemes.
+fn resource_path(uri: &str) -> Option<std::path::PathBuf> {
+    let rest = uri.strip_prefix("file:")?;
+    let rest = rest.strip_prefix("//localhost").or_else(|| rest.strip_prefix("//")).unwrap_or(rest);
+    // "/C:/dir" is the path "C:/dir".
+    let rest = match rest.as_bytes() {
+        [b'/', drive, b':', ..] if drive.is_ascii_alphabetic() => &rest[1..],
+        _ => rest,
+    };
+    let bytes = rest.as_bytes();
+    let mut decoded = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        let hex = |b: u8| (b as char).to_digit(16);
+        match (bytes[i], bytes.get(i + 1).and_then(|&b| hex(b)), bytes.get(i + 2).and_then(|&b| hex(b))) {
+            (b'%', Some(hi), Some(lo)) => {
+                decoded.push((hi * 16 + lo) as u8);
+                i += 3;
+            }
+            (b, _, _) => {
+                decoded.push(b);
+                i += 1;
+            }
+        }
+    }
+    Some(std::path::PathBuf::from(String::from_utf8(decoded).ok()?))
+}
+
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Instantiate(
     instance_name: fmi2String,
     fmu_type: fmi2Type,
     fmu_guid: fmi2String,
-    _fmu_resource_location: fmi2String,
+    fmu_resource_location: fmi2String,
     functions: *const fmi2CallbackFunctions,
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
@@ -150,7 +179,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
             return refuse("the GUID is NULL".into());
         }
         let guid = CStr::from_ptr(fmu_guid).to_string_lossy();
-        match registry::instantiate(&guid, logger.clone(), &FMI2) {
+        let resources = (!fmu_resource_location.is_null()).then(|| CStr::from_ptr(fmu_resource_location).to_string_lossy()).and_then(|uri| resource_path(&uri));
+        match registry::instantiate(&guid, resources.as_deref(), logger.clone(), &FMI2) {
             Ok(component) => Some(Box::into_raw(Box::new(component)) as fmi2Component),
             Err(why) => refuse(why),
         }
@@ -524,6 +554,11 @@ const _: () = {
 #[doc(hidden)]
 pub mod testing {
     use super::*;
+
+    /// The folder of a resource-location URI, as fmi2Instantiate reads it.
+    pub fn resource_path(uri: &str) -> Option<std::path::PathBuf> {
+        super::resource_path(uri)
+    }
 
     /// The state-machine state of an instance.
     ///

@@ -43,6 +43,8 @@ pub struct Variable {
     pub items: &'static [i32],
     /// An input that some output depends on directly (ModelStructure/Outputs).
     pub feeds_through: bool,
+    /// The start value (a Boolean as 0 or 1, an Integer or Enumeration as its value).
+    pub start: f64,
     pub unit: &'static str,
     pub description: &'static str,
 }

@@ -8,6 +8,7 @@ use super::plant::ArmPlant;
 use crate::fmu::instance::{Dialect, Instance, Slave};
 use crate::fmu::logger::Logger;
 use crate::fmu::model::Model;
+use std::path::Path;
 
 /// What a shell holds per instance.
 pub type Component = Box<dyn Slave>;
@@ -16,8 +17,11 @@ fn boxed<M: Model>(logger: Logger, dialect: &'static Dialect, start: M::Store) -
     Ok(Box::new(Instance::<M>::new(logger, dialect, start)?))
 }
 
-/// An instance of the model whose description has this GUID, or why there is none.
-pub fn instantiate(guid: &str, logger: Logger, dialect: &'static Dialect) -> Result<Component, String> {
+/// An instance of the model whose description has this GUID, or why there is none. `resources`
+/// is the FMU's unpacked `resources/` folder, if the host gave one (a robot's FMUs keep their
+/// arm there).
+pub fn instantiate(guid: &str, resources: Option<&Path>, logger: Logger, dialect: &'static Dialect) -> Result<Component, String> {
+    let _ = resources;
     match guid {
         g if g == ArmController::DESCRIPTION.guid => boxed::<ArmController>(logger, dialect, Default::default()),
         g if g == ArmPlant::DESCRIPTION.guid => boxed::<ArmPlant>(logger, dialect, Default::default()),
