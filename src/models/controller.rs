@@ -9,24 +9,79 @@
 //! command of the last tick is held. A step runs the ticks in [t, t + h): one forward-Euler step
 //! of the observer each, with q and the torque the plant receives (`tau` at t) held.
 
-use crate::fmu::codec::{StateReader, StateWriter};
-use super::{pair, torque_limit, two_link_arm};
-use crate::fmu::model::{Exchange, Model, StepRefusal, StepWarning};
+use super::joints::{read, write, Names};
+use super::{torque_limit, two_link_arm};
 use crate::core::arm2::TwoLinkArm;
 use crate::core::control::{Command, ControlLaw, Controller, LowPass, TrackingGains};
 use crate::core::eso::{EsoGains, EsoState};
 use crate::core::num::Num;
 use crate::core::sampled::SampleClock;
 use crate::core::trajectory::{PaperTrajectory, Ramp, Reference, Trajectory};
-use crate::core::Vector;
+use crate::core::{Manipulator, Vector};
+use crate::fmu::codec::{StateReader, StateWriter};
 use crate::fmu::description::*;
+use crate::fmu::model::{Exchange, Model, StepRefusal, StepWarning};
 use std::cell::Cell;
+use std::fmt::Debug;
+use std::marker::PhantomData;
 
 pub mod variables {
     use crate::fmu::description::*;
     include!(concat!(env!("OUT_DIR"), "/ArmController_variables.rs"));
 }
-use variables::{boolean, integer, real, Store};
+
+/// What a controller knows of its arm beyond the variables every controller has: its nominal
+/// model (the paper's m1 … I2, or a URDF's chain with a payload), and the built-in trajectory
+/// that `reference` = 1 selects, if the arm has one.
+pub trait NominalArm<const N: usize>: Debug + Clone + PartialEq + Send + 'static {
+    type Store: ValueStore + Debug + PartialEq;
+    type Arm: Manipulator<N> + Debug + Clone + PartialEq + Send + 'static;
+    fn nominal(store: &Self::Store) -> Result<Self::Arm, String>;
+    fn trajectory(t: f64) -> Option<Reference<N>>;
+}
+
+/// Where the controller's variables sit in a store, found by name in its description: the
+/// same code serves the paper's arm and any chain.
+#[derive(Debug, Clone, PartialEq)]
+struct Slots<const N: usize> {
+    q: [usize; N],
+    q_ref: [usize; N],
+    qdot_ref: [usize; N],
+    qddot_ref: [usize; N],
+    tau: [usize; N],
+    q_hat: [usize; N],
+    qdot_hat: [usize; N],
+    zeta_hat: [usize; N],
+    q_des: [usize; N],
+    e: [usize; N],
+    tau_max: [usize; N],
+    eso_gain: [usize; 3],
+    kp_used: usize,
+    kv_used: usize,
+    sample_period: usize,
+}
+
+impl<const N: usize> Slots<N> {
+    fn find(names: &Names) -> Result<Self, String> {
+        Ok(Slots {
+            q: names.joints("q")?,
+            q_ref: names.joints("q_ref")?,
+            qdot_ref: names.joints("qdot_ref")?,
+            qddot_ref: names.joints("qddot_ref")?,
+            tau: names.joints("tau")?,
+            q_hat: names.joints("q_hat")?,
+            qdot_hat: names.joints("qdot_hat")?,
+            zeta_hat: names.joints("zeta_hat")?,
+            q_des: names.joints("q_des")?,
+            e: names.joints("e")?,
+            tau_max: names.joints("tau_max")?,
+            eso_gain: names.joints("eso_gain")?,
+            kp_used: names.slot("kp_used")?,
+            kv_used: names.slot("kv_used")?,
+            sample_period: names.slot("sample_period")?,
+        })
+    }
+}
 
 const PAPER: i32 = 1;
 const BANDWIDTH: i32 = 2;
@@ -43,8 +98,9 @@ const WARNED_DELAY_STEP: u8 = 4;
 
 /// What the parameters make of the controller.
 #[derive(Debug, Clone, PartialEq)]
-struct Config {
-    core: Controller<2, TwoLinkArm>,
+struct Config<const N: usize, A> {
+    core: Controller<N, A>,
+    slots: Slots<N>,
     external_reference: bool,
     ramp_time: f64,
     sample_period: f64,
@@ -54,47 +110,53 @@ struct Config {
 
 /// Everything that evolves, and what the FMU state saves.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct Dynamic {
+struct Dynamic<const N: usize> {
     clock: SampleClock,
-    eso: EsoState<2>,
-    low_pass: LowPass<2>,
+    eso: EsoState<N>,
+    low_pass: LowPass<N>,
     /// Where the reference ramp starts: the q of the first tick.
-    ramp_from: Vector<2>,
+    ramp_from: Vector<N>,
     /// The command held between ticks; with input_delay = 1, also the torque the plant applies
     /// over the current sample (it was published at its start).
-    held: Vector<2>,
+    held: Vector<N>,
     warned: u8,
 }
 
-impl Dynamic {
+impl<const N: usize> Dynamic<N> {
     fn started(&self) -> bool {
         self.clock.ticks > 0
     }
 }
 
+/// The controller FMU of an arm of N joints whose nominal model `K` gives.
 #[derive(Debug, Clone, PartialEq)]
-pub struct ArmController {
-    config: Config,
-    dynamic: Dynamic,
+pub struct SampledController<const N: usize, K: NominalArm<N>> {
+    config: Config<N, K::Arm>,
+    dynamic: Dynamic<N>,
     /// The command behind the current outputs, keyed by the measurement it was made for, so
     /// that the step after a read does not evaluate the model a second time.
-    last: Cell<Option<(Vector<2>, Command<2>)>>,
+    last: Cell<Option<(Vector<N>, Command<N>)>>,
+    arm: PhantomData<K>,
 }
 
-fn configure(store: &Store) -> Result<Config, String> {
-    let r = &store.real;
-    let arm = two_link_arm(r, [real::M1, real::M2, real::L1, real::L2, real::R1, real::R2, real::I1, real::I2, real::G])?;
+fn configure<const N: usize, K: NominalArm<N>>(store: &K::Store) -> Result<Config<N, K::Arm>, String> {
+    let names = Names(store.description());
+    let slots = Slots::<N>::find(&names)?;
+    let (r, integer, boolean) = (store.real(), store.integer(), store.boolean());
+    let real = |name: &str| names.slot(name).map(|slot| r[slot]);
+    let selector = |name: &str| names.slot(name).map(|slot| integer[slot]);
+    let arm = K::nominal(store)?;
     // The step limit of a triple pole at −ω is exactly 2/ω; the closed form for the cubic's
     // roots would be off by ~0.1 % at this defective root.
-    let (observer, step_limit) = match store.integer[integer::OBSERVER_FORM] {
+    let (observer, step_limit) = match selector("observer_form")? {
         PAPER => {
-            let gains = EsoGains::from_gammas([r[real::GAMMA1], r[real::GAMMA2], r[real::GAMMA3]], r[real::EPSILON])?;
+            let gains = EsoGains::from_gammas([real("gamma1")?, real("gamma2")?, real("gamma3")?], real("epsilon")?)?;
             (gains, gains.euler_step_limit())
         }
-        BANDWIDTH => (EsoGains::bandwidth(r[real::OMEGA_O])?, 2.0 / r[real::OMEGA_O]),
+        BANDWIDTH => (EsoGains::bandwidth(real("omega_o")?)?, 2.0 / real("omega_o")?),
         other => return Err(format!("observer_form = {other} is not paper (1) or bandwidth (2)")),
     };
-    let sample_period = r[real::SAMPLE_PERIOD];
+    let sample_period = r[slots.sample_period];
     if !(sample_period > 0.0 && sample_period < step_limit) {
         return Err(format!(
             "sample_period = {} s is not below the forward-Euler stability limit {} s of the observer \
@@ -103,40 +165,41 @@ fn configure(store: &Store) -> Result<Config, String> {
             Num(sample_period), Num(step_limit), Num(observer.a1), Num(observer.a2), Num(observer.a3), Num(2.0 / sample_period)
         ));
     }
-    let tracking = match store.integer[integer::GAIN_FORM] {
-        PAPER => TrackingGains::new(r[real::KP], r[real::KV])?,
-        BANDWIDTH => TrackingGains::bandwidth(r[real::OMEGA_C])?,
+    let tracking = match selector("gain_form")? {
+        PAPER => TrackingGains::new(real("kp")?, real("kv")?)?,
+        BANDWIDTH => TrackingGains::bandwidth(real("omega_c")?)?,
         other => return Err(format!("gain_form = {other} is not paper (1) or bandwidth (2)")),
     };
-    let external_reference = match store.integer[integer::REFERENCE] {
-        PAPER => false,
+    let external_reference = match selector("reference")? {
+        PAPER if K::trajectory(0.0).is_some() => false,
+        PAPER => return Err("reference = 1 (the paper's trajectory) exists for the paper's arm only: use external (2)".into()),
         EXTERNAL => true,
         other => return Err(format!("reference = {other} is not paper (1) or external (2)")),
     };
-    let law = match store.integer[integer::LAW] {
+    let law = match selector("law")? {
         1 => ControlLaw::Ctc,
         2 => ControlLaw::CtcEso,
         3 => ControlLaw::Proposed,
         other => return Err(format!("law = {other} is not CTC (1), CTC_ESO (2) or Proposed (3)")),
     };
-    let delayed_input = match store.integer[integer::INPUT_DELAY] {
+    let delayed_input = match selector("input_delay")? {
         0 => false,
         1 => true,
         other => return Err(format!("input_delay = {other} is not 0 or 1 (samples)")),
     };
-    let torque_limit = torque_limit(store.boolean[boolean::SATURATE], pair(r, real::TAU_MAX), "tau_max")?;
-    let core = Controller { arm, law, tracking, observer, filter_time_constant: r[real::TAU_F], torque_limit };
-    Ok(Config { core, external_reference, ramp_time: r[real::RAMP_TIME], sample_period, delayed_input })
+    let torque_limit = torque_limit(boolean[names.slot("saturate")?], read(r, &slots.tau_max), "tau_max")?;
+    let core = Controller { arm, law, tracking, observer, filter_time_constant: real("tau_f")?, torque_limit };
+    Ok(Config { core, slots, external_reference, ramp_time: real("ramp_time")?, sample_period, delayed_input })
 }
 
-impl ArmController {
+impl<const N: usize, K: NominalArm<N>> SampledController<N, K> {
     /// The controller's clock: its period and the ticks taken.
     pub fn clock(&self) -> SampleClock {
         self.dynamic.clock
     }
 
-    fn from_parts(store: &Store, dynamic: Dynamic) -> Result<Self, String> {
-        Ok(ArmController { config: configure(store)?, dynamic, last: Cell::new(None) })
+    fn from_parts(store: &K::Store, dynamic: Dynamic<N>) -> Result<Self, String> {
+        Ok(SampledController { config: configure::<N, K>(store)?, dynamic, last: Cell::new(None), arm: PhantomData })
     }
 
     fn started(&self) -> bool {
@@ -145,7 +208,7 @@ impl ArmController {
 
     /// The observer state to use with the measurement q: until the first tick, x̂1 follows the
     /// q set last, so that the a2 (q − x̂1) term is zero at the start wherever the plant starts.
-    fn observer_at(d: &Dynamic, q: &Vector<2>) -> EsoState<2> {
+    fn observer_at(d: &Dynamic<N>, q: &Vector<N>) -> EsoState<N> {
         let eso = d.eso;
         if d.started() {
             eso
@@ -156,16 +219,14 @@ impl ArmController {
 
     /// The tracked reference at t: the paper's trajectory or the external inputs, blended over
     /// ramp_time from the q of the first tick (until then, the q set last).
-    fn reference(&self, d: &Dynamic, store: &Store, q: &Vector<2>, t: f64) -> Reference<2> {
-        let target = if self.config.external_reference {
-            Reference {
-                position: pair(&store.real, real::Q_REF),
-                velocity: pair(&store.real, real::QDOT_REF),
-                acceleration: pair(&store.real, real::QDDOT_REF),
-            }
-        } else {
-            PaperTrajectory.at(t)
-        };
+    fn reference(&self, d: &Dynamic<N>, store: &K::Store, q: &Vector<N>, t: f64) -> Reference<N> {
+        let (r, slots) = (store.real(), &self.config.slots);
+        let built_in = if self.config.external_reference { None } else { K::trajectory(t) };
+        let target = built_in.unwrap_or_else(|| Reference {
+            position: read(r, &slots.q_ref),
+            velocity: read(r, &slots.qdot_ref),
+            acceleration: read(r, &slots.qddot_ref),
+        });
         let from = if d.started() { d.ramp_from } else { *q };
         Ramp { from, start: d.clock.start, duration: self.config.ramp_time }.apply(t, target)
     }
@@ -175,7 +236,7 @@ impl ArmController {
     /// predicted as x̂1 + ν with the innovation ν = y − x̂1 of the sample; the law acts on that
     /// prediction, with the compensator term a2 ν, against the reference at t + sample_period,
     /// when the plant will receive the torque. Returns the advanced observer and the command.
-    fn predicted(&self, d: &Dynamic, store: &Store, y: &Vector<2>, t: f64) -> Option<(EsoState<2>, Command<2>)> {
+    fn predicted(&self, d: &Dynamic<N>, store: &K::Store, y: &Vector<N>, t: f64) -> Option<(EsoState<N>, Command<N>)> {
         let (core, period) = (&self.config.core, self.config.sample_period);
         let eso = Self::observer_at(d, y);
         let applied = core.applied(&eso, y, &d.held, &d.low_pass)?;
@@ -187,8 +248,9 @@ impl ArmController {
 
     /// The command to step with at a tick on this communication point: the one behind the
     /// outputs the master read, or, after a restored state, the same rebuilt from that torque.
-    fn applied_command(&self, store: &Store, eso: &EsoState<2>) -> Option<Command<2>> {
-        let (q, tau) = (pair(&store.real, real::Q), pair(&store.real, real::TAU));
+    fn applied_command(&self, store: &K::Store, eso: &EsoState<N>) -> Option<Command<N>> {
+        let (r, slots) = (store.real(), &self.config.slots);
+        let (q, tau) = (read(r, &slots.q), read(r, &slots.tau));
         match self.last.get() {
             Some((x1, command)) if x1 == q && command.torque == tau => Some(command),
             _ => self.config.core.applied(eso, &q, &tau, &self.dynamic.low_pass),
@@ -233,39 +295,36 @@ impl ArmController {
     }
 }
 
-impl ArmController {
-    pub const DESCRIPTION: &'static ModelDescription = &variables::DESCRIPTION;
-}
+impl<const N: usize, K: NominalArm<N>> Model for SampledController<N, K> {
+    type Store = K::Store;
 
-impl Model for ArmController {
-    type Store = Store;
-
-    fn check(store: &Store) -> Result<(), String> {
-        configure(store).map(|_| ())
+    fn check(store: &K::Store) -> Result<(), String> {
+        configure::<N, K>(store).map(|_| ())
     }
 
-    fn initial(store: &Store, time: f64) -> Result<Self, String> {
+    fn initial(store: &K::Store, time: f64) -> Result<Self, String> {
+        let config = configure::<N, K>(store)?;
         // x̂2(0) = 0, ζ̂(0) = 0; x̂1 follows q until the first tick (observer_at).
-        let q = pair(&store.real, real::Q);
+        let q = read(store.real(), &config.slots.q);
         let dynamic = Dynamic {
-            clock: SampleClock::new(time, store.real[real::SAMPLE_PERIOD]),
+            clock: SampleClock::new(time, config.sample_period),
             eso: EsoState::start(&q),
             low_pass: LowPass::start(),
             ramp_from: q,
-            held: Vector::<2>::zeros(),
+            held: Vector::<N>::zeros(),
             warned: 0,
         };
-        Self::from_parts(store, dynamic)
+        Ok(SampledController { config, dynamic, last: Cell::new(None), arm: PhantomData })
     }
 
-    fn retune(&mut self, store: &Store) -> Result<(), String> {
-        self.config = configure(store)?;
+    fn retune(&mut self, store: &K::Store) -> Result<(), String> {
+        self.config = configure::<N, K>(store)?;
         self.last.set(None);
         Ok(())
     }
 
-    fn update_outputs(&self, store: &mut Store, time: f64, exchange: &Exchange) {
-        let q = pair(&store.real, real::Q);
+    fn update_outputs(&self, store: &mut K::Store, time: f64, exchange: &Exchange) {
+        let q = read(store.real(), &self.config.slots.q);
         let config = &self.config;
         let d = &self.dynamic;
         let reference = self.reference(d, store, &q, time);
@@ -284,27 +343,27 @@ impl Model for ArmController {
         // positive definite for every checked model, so a law always gives one at a tick.
         let tau = command.map_or(d.held, |c| c.torque);
         self.last.set(command.filter(|_| !config.delayed_input).map(|c| (q, c)));
+        let (slots, r) = (&config.slots, store.real_mut());
         let outputs = [
-            (real::TAU, tau),
-            (real::Q_HAT, eso.position),
-            (real::QDOT_HAT, eso.velocity),
-            (real::ZETA_HAT, eso.unknown_input),
-            (real::Q_DES, reference.position),
-            (real::E, q - reference.position),
+            (&slots.tau, tau),
+            (&slots.q_hat, eso.position),
+            (&slots.qdot_hat, eso.velocity),
+            (&slots.zeta_hat, eso.unknown_input),
+            (&slots.q_des, reference.position),
+            (&slots.e, q - reference.position),
         ];
         for (slots, value) in outputs {
-            store.real[slots[0]] = value[0];
-            store.real[slots[1]] = value[1];
+            write(r, slots, &value);
         }
         let o = &config.core.observer;
-        for (slot, value) in real::ESO_GAIN.into_iter().zip([o.a1, o.a2, o.a3]) {
-            store.real[slot] = value;
+        for (&slot, value) in slots.eso_gain.iter().zip([o.a1, o.a2, o.a3]) {
+            r[slot] = value;
         }
-        store.real[real::KP_USED] = config.core.tracking.kp;
-        store.real[real::KV_USED] = config.core.tracking.kv;
+        r[slots.kp_used] = config.core.tracking.kp;
+        r[slots.kv_used] = config.core.tracking.kv;
     }
 
-    fn do_step(&mut self, store: &Store, time: f64, h: f64, exchange: &Exchange) -> Result<Option<StepWarning>, StepRefusal> {
+    fn do_step(&mut self, store: &K::Store, time: f64, h: f64, exchange: &Exchange) -> Result<Option<StepWarning>, StepRefusal> {
         let clock = self.dynamic.clock;
         let period = self.config.sample_period;
         let ticks = ticks_within_cap(&clock, time, h)?;
@@ -316,9 +375,10 @@ impl Model for ArmController {
                 Num(time + h), Num(period)
             )));
         }
-        let q = pair(&store.real, real::Q);
+        let (r, slots) = (store.real(), &self.config.slots);
+        let q = read(r, &slots.q);
         // The torque the plant receives over this step: the output at `time`, as the master read it.
-        let received = pair(&store.real, real::TAU);
+        let received = read(r, &slots.tau);
         let ends_between_ticks = !clock.after(ticks).due_at(time + h);
         let on_tick = clock.due_at(time);
         let core = &self.config.core;
@@ -370,38 +430,46 @@ impl Model for ArmController {
     }
 
     fn save_state(&self, out: &mut StateWriter) {
+        // Per joint in blocks, as for 2 joints since format version 1: x̂1, x̂2, ζ̂, the low-pass's
+        // previous and α, the ramp's start, the clock's start, the held command.
         let d = &self.dynamic;
         let (e, l) = (&d.eso, &d.low_pass);
-        out.f64s(&[e.position[0], e.position[1], e.velocity[0], e.velocity[1], e.unknown_input[0], e.unknown_input[1]]);
-        out.f64s(&[l.previous[0], l.previous[1], l.alpha, d.ramp_from[0], d.ramp_from[1], d.clock.start]);
-        out.f64s(&[d.held[0], d.held[1]]);
+        for block in [&e.position, &e.velocity, &e.unknown_input, &l.previous] {
+            out.f64s(block.as_slice());
+        }
+        out.f64(l.alpha);
+        out.f64s(d.ramp_from.as_slice());
+        out.f64(d.clock.start);
+        out.f64s(d.held.as_slice());
         out.u64(d.clock.ticks);
         out.u8(d.warned);
     }
 
-    fn restore_state(store: &Store, input: &mut StateReader) -> Result<Self, String> {
-        let v: [f64; 14] = input.finite_array("controller state")?;
+    fn restore_state(store: &K::Store, input: &mut StateReader) -> Result<Self, String> {
+        let mut joints = || -> Result<Vector<N>, String> { Ok(Vector::<N>::from(input.finite_array::<N>("controller state")?)) };
+        let (position, velocity, unknown_input, previous) = (joints()?, joints()?, joints()?, joints()?);
+        let alpha = input.finite("controller state")?;
+        let ramp_from = Vector::<N>::from(input.finite_array::<N>("controller state")?);
+        let clock_start = input.finite("controller state")?;
+        let held = Vector::<N>::from(input.finite_array::<N>("controller state")?);
         let ticks = input.u64("the tick count")?;
         let warned = input.u8("the warnings given")?;
-        if !(0.0..=1.0).contains(&v[8]) {
-            return Err(format!("the low-pass factor {} lies outside [0, 1]", Num(v[8])));
+        if !(0.0..=1.0).contains(&alpha) {
+            return Err(format!("the low-pass factor {} lies outside [0, 1]", Num(alpha)));
         }
         if ticks > 1 << 53 || warned > (WARNED_OFF_GRID | WARNED_JACOBI | WARNED_DELAY_STEP) {
             return Err(format!("the tick count {ticks} or the warning flags {warned} are impossible"));
         }
-        let dynamic = Dynamic {
-            clock: SampleClock { start: v[11], period: store.real[real::SAMPLE_PERIOD], ticks },
-            eso: EsoState {
-                position: Vector::<2>::new(v[0], v[1]),
-                velocity: Vector::<2>::new(v[2], v[3]),
-                unknown_input: Vector::<2>::new(v[4], v[5]),
-            },
-            low_pass: LowPass { previous: Vector::<2>::new(v[6], v[7]), alpha: v[8] },
-            ramp_from: Vector::<2>::new(v[9], v[10]),
-            held: Vector::<2>::new(v[12], v[13]),
+        let mut model = Self::from_parts(store, Dynamic {
+            clock: SampleClock { start: clock_start, period: 0.0, ticks },
+            eso: EsoState { position, velocity, unknown_input },
+            low_pass: LowPass { previous, alpha },
+            ramp_from,
+            held,
             warned,
-        };
-        Self::from_parts(store, dynamic)
+        })?;
+        model.dynamic.clock.period = model.config.sample_period;
+        Ok(model)
     }
 }
 
@@ -421,4 +489,30 @@ pub(crate) fn ticks_within_cap(clock: &SampleClock, time: f64, h: f64) -> Result
 
 fn non_finite(time: f64, h: f64) -> StepRefusal {
     StepRefusal::Error(format!("the observer state would become non-finite before t = {}; it stays at t = {}", Num(time + h), Num(time)))
+}
+
+/// The paper's 2-DOF arm: its nominal model is the parameters m1 … I2, g, and it has the paper's
+/// trajectory (eq. 17) built in.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PaperArm;
+
+impl NominalArm<2> for PaperArm {
+    type Store = variables::Store;
+    type Arm = TwoLinkArm;
+
+    fn nominal(store: &variables::Store) -> Result<TwoLinkArm, String> {
+        use variables::real;
+        two_link_arm(&store.real, [real::M1, real::M2, real::L1, real::L2, real::R1, real::R2, real::I1, real::I2, real::G])
+    }
+
+    fn trajectory(t: f64) -> Option<Reference<2>> {
+        Some(PaperTrajectory.at(t))
+    }
+}
+
+/// The controller FMU of the paper's arm.
+pub type ArmController = SampledController<2, PaperArm>;
+
+impl ArmController {
+    pub const DESCRIPTION: &'static ModelDescription = &variables::DESCRIPTION;
 }

@@ -3,6 +3,7 @@
 
 pub mod closed_loop;
 pub mod controller;
+mod joints;
 pub mod pass_through;
 pub mod plant;
 pub mod registry;
@@ -27,7 +28,7 @@ pub(crate) fn two_link_arm(reals: &[f64], [m1, m2, l1, l2, r1, r2, i1, i2, g]: [
 }
 
 /// Per-joint torque limits when `enabled`; `name` is the limit's variable, for the message.
-pub(crate) fn torque_limit(enabled: bool, limit: Vector<2>, name: &str) -> Result<Option<Vector<2>>, String> {
+pub(crate) fn torque_limit<const N: usize>(enabled: bool, limit: Vector<N>, name: &str) -> Result<Option<Vector<N>>, String> {
     if !enabled {
         return Ok(None);
     }
