@@ -249,12 +249,14 @@ fn generate(model: &str, d: &Description, xml: &str, guid: &str) -> String {
         .collect();
     writeln!(w, "/// Slots of the Reals the model computes (outputs and calculated parameters).").unwrap();
     writeln!(w, "pub const COMPUTED_REALS: &[usize] = &[{}];", computed.join(", ")).unwrap();
-    writeln!(w, "pub const DESCRIPTION: ModelDescription = ModelDescription {{ model_identifier: MODEL_IDENTIFIER, guid: GUID, xml: MODEL_DESCRIPTION_XML, variables: VARIABLES, variable, computed_reals: COMPUTED_REALS, log_categories: LOG_CATEGORIES, default_stop_time: DEFAULT_STOP_TIME, default_step_size: DEFAULT_STEP_SIZE }};").unwrap();
-    writeln!(w, "/// The variable with this value reference, if any.").unwrap();
-    writeln!(w, "pub fn variable(value_reference: u32) -> Option<&'static Variable> {{\n    match value_reference {{").unwrap();
+    writeln!(w, "pub const DESCRIPTION: ModelDescription = ModelDescription {{ model_identifier: MODEL_IDENTIFIER, guid: GUID, xml: MODEL_DESCRIPTION_XML, variables: VARIABLES, positions: POSITIONS, computed_reals: COMPUTED_REALS, log_categories: LOG_CATEGORIES, default_stop_time: DEFAULT_STOP_TIME, default_step_size: DEFAULT_STEP_SIZE }};").unwrap();
+    let largest = d.variables.iter().map(|v| v.value_reference).max().unwrap_or(0) as usize;
+    let mut positions = vec![u32::MAX; largest + 1];
     for (k, v) in d.variables.iter().enumerate() {
-        writeln!(w, "        {} => Some(&VARIABLES[{k}]),", v.value_reference).unwrap();
+        positions[v.value_reference as usize] = k as u32;
     }
-    writeln!(w, "        _ => None,\n    }}\n}}").unwrap();
+    let list: Vec<String> = positions.iter().map(|p| p.to_string()).collect();
+    writeln!(w, "/// Per value reference, the variable's position in VARIABLES (u32::MAX: none).").unwrap();
+    writeln!(w, "pub const POSITIONS: &[u32] = &[{}];", list.join(", ")).unwrap();
     code
 }

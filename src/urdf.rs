@@ -410,7 +410,7 @@ fn moved(m: &MassProperties, pose: &Pose) -> MassProperties {
 }
 
 /// Two bodies as one: the combined centre of mass and the inertia about it (parallel axes).
-fn combine(a: &MassProperties, b: &MassProperties) -> MassProperties {
+pub(crate) fn combine(a: &MassProperties, b: &MassProperties) -> MassProperties {
     let mass = a.mass + b.mass;
     if mass == 0.0 {
         return *a;

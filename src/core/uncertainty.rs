@@ -127,6 +127,55 @@ impl Uncertainty<2> for PaperUncertainty {
     }
 }
 
+/// A fault of an arm of any joint count: the paper's activation κ(t − Tf) with a constant size Θ
+/// per joint (the paper's state-dependent Θ of case 1 belongs to its 2-DOF arm).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum JointFault<const N: usize> {
+    None,
+    Active { timing: FaultTiming<N>, theta: Vector<N> },
+}
+
+/// Joint friction Fr = F_v q̇ + F_c sign(q̇) (URDF `<dynamics damping friction>`) and a fault.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JointUncertainty<const N: usize> {
+    pub viscous: Vector<N>,
+    pub coulomb: Vector<N>,
+    pub fault: JointFault<N>,
+}
+
+impl<const N: usize> Uncertainty<N> for JointUncertainty<N> {
+    fn friction(&self, qdot: &Vector<N>) -> Vector<N> {
+        // sign(0) = 0: a joint at rest feels no Coulomb torque (f64::signum would give 1).
+        let sign = qdot.map(|v| if v > 0.0 { 1.0 } else if v < 0.0 { -1.0 } else { 0.0 });
+        self.viscous.component_mul(qdot) + self.coulomb.component_mul(&sign)
+    }
+
+    fn disturbance(&self, _: &Vector<N>, _: f64) -> Vector<N> {
+        Vector::<N>::zeros()
+    }
+
+    fn fault(&self, _: &Vector<N>, _: &Vector<N>, t: f64) -> Vector<N> {
+        match &self.fault {
+            JointFault::None => Vector::<N>::zeros(),
+            JointFault::Active { timing, theta } => timing.activation(t).component_mul(theta),
+        }
+    }
+
+    fn fault_activation(&self, t: f64) -> Vector<N> {
+        match &self.fault {
+            JointFault::None => Vector::<N>::zeros(),
+            JointFault::Active { timing, .. } => timing.activation(t),
+        }
+    }
+
+    fn breakpoints(&self) -> Vector<N> {
+        match &self.fault {
+            JointFault::None => Vector::<N>::repeat(f64::INFINITY),
+            JointFault::Active { timing, .. } => timing.onset,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -147,6 +196,17 @@ mod tests {
         assert_eq!(u.friction(&q), Vector::<2>::zeros());
         assert_eq!(u.disturbance(&q, 1.0), Vector::<2>::zeros());
         assert_eq!(u.fault(&q, &q, 50.0), Vector::<2>::zeros());
+    }
+
+    #[test]
+    fn joint_friction_opposes_motion_and_vanishes_at_rest() {
+        let u = JointUncertainty { viscous: Vector::<3>::new(0.5, 0.0, 1.0), coulomb: Vector::<3>::new(0.2, 0.3, 0.0), fault: JointFault::None };
+        let f = u.friction(&Vector::<3>::new(2.0, -1.0, 0.0));
+        assert_eq!(f, Vector::<3>::new(0.5 * 2.0 + 0.2, -0.3, 0.0));
+        let fault = JointFault::Active { timing: FaultTiming { onset: Vector::<3>::repeat(1.0), rate: Vector::<3>::repeat(10.0) }, theta: Vector::<3>::new(-2.0, 0.0, 3.0) };
+        let u = JointUncertainty { fault, ..u };
+        assert_eq!(u.fault(&Vector::<3>::zeros(), &Vector::<3>::zeros(), 0.5), Vector::<3>::zeros());
+        assert!((u.fault(&Vector::<3>::zeros(), &Vector::<3>::zeros(), 10.0) - Vector::<3>::new(-2.0, 0.0, 3.0)).abs().max() < 1e-12);
     }
 
     #[test]

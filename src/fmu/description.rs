@@ -49,6 +49,23 @@ pub struct Variable {
     pub description: &'static str,
 }
 
+/// A variable of an interface built at run time, before it has a value reference and a slot:
+/// what an XML generator and [`Variable`] need.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Declared {
+    pub name: String,
+    pub kind: Kind,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub min: f64,
+    pub max: f64,
+    pub start: f64,
+    pub unit: String,
+    pub description: String,
+    /// For an output: the positions (in the declaration) of the inputs it depends on directly.
+    pub depends_on: Vec<usize>,
+}
+
 /// Everything about a model that its XML says.
 #[derive(Debug)]
 pub struct ModelDescription {
@@ -57,12 +74,21 @@ pub struct ModelDescription {
     /// The modelDescription.xml to ship, with its GUID filled in.
     pub xml: &'static str,
     pub variables: &'static [Variable],
-    pub variable: fn(u32) -> Option<&'static Variable>,
+    /// Per value reference, the position of its variable in `variables` (u32::MAX: none).
+    pub positions: &'static [u32],
     /// Store slots of the Reals the model computes: outputs and calculated parameters.
     pub computed_reals: &'static [usize],
     pub log_categories: &'static [&'static str],
     pub default_stop_time: f64,
     pub default_step_size: f64,
+}
+
+impl ModelDescription {
+    /// The variable with this value reference, if any.
+    pub fn variable(&self, value_reference: u32) -> Option<&'static Variable> {
+        let position = *self.positions.get(value_reference as usize)?;
+        self.variables.get(position as usize)
+    }
 }
 
 /// Typed slices of a model's generated value store, for the model-independent FMI layer.

@@ -154,7 +154,7 @@ impl<M: Model> Instance<M> {
 
     fn lookup(&self, vr: u32) -> Result<&'static Variable, Failure> {
         let d = self.sim.store.description();
-        (d.variable)(vr).ok_or_else(|| {
+        d.variable(vr).ok_or_else(|| {
             Failure::error(format!("unknown value reference {vr} (the model {} has no such variable)", d.model_identifier))
         })
     }

@@ -7,6 +7,7 @@ mod joints;
 pub mod pass_through;
 pub mod plant;
 pub mod registry;
+pub mod robot;
 
 use crate::core::arm2::TwoLinkArm;
 use crate::core::num::Nums;

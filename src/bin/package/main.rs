@@ -10,6 +10,7 @@
 //! without it the packager says which part is missing and packs linux64 alone, and a failed win64
 //! build with the toolchain present is an error.
 
+mod robot;
 mod ssp;
 
 use ftc_fmu::models::closed_loop::ArmClosedLoop;
@@ -17,6 +18,7 @@ use ftc_fmu::models::controller::ArmController;
 use ftc_fmu::fmu::description::{Causality, Kind, ModelDescription};
 use ftc_fmu::models::pass_through::PassThrough;
 use ftc_fmu::models::plant::ArmPlant;
+use ftc_fmu::models::robot::RobotSpec;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use zip::write::SimpleFileOptions;
@@ -83,7 +85,21 @@ fn escape(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
 
-fn documentation(d: &ModelDescription) -> String {
+/// The project's documents every FMU carries beside its index.html.
+const DOCUMENTS: [(&str, &str); 2] = [
+    ("equations.md", include_str!("../../../docs/equations.md")),
+    ("architecture.md", include_str!("../../../docs/architecture.md")),
+];
+
+/// What an FMU's documentation says beyond its variables.
+struct Page<'a> {
+    overview: &'a str,
+    /// Further HTML sections (a robot's joints and links).
+    sections: String,
+    platforms: &'a [String],
+}
+
+fn documentation(d: &ModelDescription, page: &Page) -> String {
     let mut rows = String::new();
     for v in d.variables {
         let causality = match v.causality {
@@ -111,11 +127,17 @@ fn documentation(d: &ModelDescription) -> String {
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{id}</title>\
          <style>body{{font-family:sans-serif;max-width:70em;margin:2em auto}}td,th{{border-bottom:1px solid #ccc;padding:.2em .5em;text-align:left}}</style></head><body>\n\
          <h1>{id}</h1>\n<p>{overview}</p>\n<p>Paper: {PAPER}.</p>\n\
-         <p>FMI 2.0 co-simulation, GUID <code>{guid}</code>. Default experiment: 0 to {stop} s with a {step} s step.</p>\n\
+         <p>FMI 2.0 co-simulation, GUID <code>{guid}</code>. Default experiment: 0 to {stop} s with a {step} s step. \
+         Platforms: {platforms}.</p>\n\
+         <p>The model, the laws, the discretisation and the conventions (joint zero, signs, gravity): \
+         <a href=\"equations.md\">equations.md</a>; from an FMI call down to the core: \
+         <a href=\"architecture.md\">architecture.md</a> (both in this folder).</p>\n{sections}\
          <h2>Variables</h2>\n<table><tr><th>name</th><th>value reference</th><th>causality (variability)</th><th>type</th><th>unit</th><th>description</th></tr>\n{rows}</table>\n\
          <h2>Wiring the two FMUs</h2>\n<pre>{wiring}</pre>\n</body></html>\n",
         id = d.model_identifier,
-        overview = overview(d.model_identifier),
+        overview = page.overview,
+        platforms = escape(&page.platforms.join("; ")),
+        sections = page.sections,
         guid = d.guid,
         stop = d.default_stop_time,
         step = d.default_step_size,
@@ -145,7 +167,7 @@ struct Binary {
     library: PathBuf,
 }
 
-fn write_fmu(d: &ModelDescription, binaries: &[Binary], out_dir: &Path, resources: &[(String, Vec<u8>)]) -> Result<PathBuf, Box<dyn std::error::Error>> {
+fn write_fmu(d: &ModelDescription, page: &Page, binaries: &[Binary], out_dir: &Path, resources: &[(String, Vec<u8>)]) -> Result<PathBuf, Box<dyn std::error::Error>> {
     let path = out_dir.join(format!("{}.fmu", d.model_identifier));
     let mut zip = zip::ZipWriter::new(std::fs::File::create(&path)?);
     // A fixed timestamp keeps the archive reproducible.
@@ -159,7 +181,11 @@ fn write_fmu(d: &ModelDescription, binaries: &[Binary], out_dir: &Path, resource
         zip.write_all(&std::fs::read(&b.library)?)?;
     }
     zip.start_file("documentation/index.html", options)?;
-    zip.write_all(documentation(d).as_bytes())?;
+    zip.write_all(documentation(d, page).as_bytes())?;
+    for (name, text) in DOCUMENTS {
+        zip.start_file(format!("documentation/{name}"), options)?;
+        zip.write_all(text.as_bytes())?;
+    }
     for (name, bytes) in resources {
         zip.start_file(format!("resources/{name}"), options)?;
         zip.write_all(bytes)?;
@@ -225,7 +251,49 @@ fn win64_toolchain() -> Result<Vec<(&'static str, String)>, String> {
     ])
 }
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
+/// What the command line asks for: the paper's FMUs, or a robot's from a URDF.
+struct Arguments {
+    urdf: Option<PathBuf>,
+    name: Option<String>,
+    tip: Option<String>,
+}
+
+fn arguments() -> Result<Arguments, String> {
+    let mut parsed = Arguments { urdf: None, name: None, tip: None };
+    let mut args = std::env::args().skip(1);
+    while let Some(arg) = args.next() {
+        let mut value = |flag: &str| args.next().ok_or_else(|| format!("{flag} needs a value"));
+        match arg.as_str() {
+            "--urdf" => parsed.urdf = Some(PathBuf::from(value("--urdf")?)),
+            "--name" => parsed.name = Some(value("--name")?),
+            "--tip" => parsed.tip = Some(value("--tip")?),
+            other => return Err(format!("unknown argument {other:?}; usage: package [--urdf FILE [--name NAME] [--tip LINK]]")),
+        }
+    }
+    if parsed.urdf.is_none() && (parsed.name.is_some() || parsed.tip.is_some()) {
+        return Err("--name and --tip go with --urdf FILE".into());
+    }
+    Ok(parsed)
+}
+
+fn main() {
+    if let Err(e) = run() {
+        eprintln!("package: {e}");
+        std::process::exit(1);
+    }
+}
+
+fn run() -> Result<(), Box<dyn std::error::Error>> {
+    let args = arguments()?;
+    // A robot's URDF is checked before anything is built: a refused file writes no FMU.
+    let spec = match &args.urdf {
+        Some(path) => {
+            let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+            let file = path.file_name().map(|f| f.to_string_lossy().into_owned()).unwrap_or_default();
+            Some(RobotSpec::new(&file, &text, args.name.as_deref(), args.tip.as_deref())?)
+        }
+        None => None,
+    };
     // Cargo builds the cdylib only when asked for the library itself; do so, in the same profile
     // directory as this binary.
     let exe = std::env::current_exe()?;
@@ -254,21 +322,26 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     let out_dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target").join("fmu");
     std::fs::create_dir_all(&out_dir)?;
+    if let Some(spec) = spec {
+        for path in robot::write(&spec, &binaries, &platforms, &out_dir)? {
+            println!("wrote {}", path.display());
+        }
+        println!("platforms: {}", platforms.join("; "));
+        return Ok(());
+    }
+    let page = |model: &'static str| Page { overview: overview(model), sections: String::new(), platforms: &platforms };
     let presets: Vec<_> = presets()?.into_iter().map(|(name, bytes)| (format!("presets/{name}"), bytes)).collect();
-    println!("wrote {}", write_fmu(ArmController::DESCRIPTION, &binaries, &out_dir, &presets)?.display());
-    println!("wrote {}", write_fmu(ArmPlant::DESCRIPTION, &binaries, &out_dir, &[])?.display());
-    println!("wrote {}", write_fmu(ArmClosedLoop::DESCRIPTION, &binaries, &out_dir, &[])?.display());
+    println!("wrote {}", write_fmu(ArmController::DESCRIPTION, &page("ArmController"), &binaries, &out_dir, &presets)?.display());
+    println!("wrote {}", write_fmu(ArmPlant::DESCRIPTION, &page("ArmPlant"), &binaries, &out_dir, &[])?.display());
+    println!("wrote {}", write_fmu(ArmClosedLoop::DESCRIPTION, &page("ArmClosedLoop"), &binaries, &out_dir, &[])?.display());
     // The benchmarks' do-nothing FMU, kept apart from the two that users take.
     let bench_dir = out_dir.join("bench");
     std::fs::create_dir_all(&bench_dir)?;
-    println!("wrote {}", write_fmu(PassThrough::DESCRIPTION, &binaries, &bench_dir, &[])?.display());
+    println!("wrote {}", write_fmu(PassThrough::DESCRIPTION, &page("PassThrough"), &binaries, &bench_dir, &[])?.display());
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     match ssp::write(&out_dir, &root.join("presets"), &root.join("target").join("ssp")) {
         Ok(path) => println!("wrote {}", path.display()),
-        Err(e) => {
-            eprintln!("package: could not write the SSP target/ssp/{}.ssp: {e}", ssp::SYSTEM);
-            std::process::exit(1);
-        }
+        Err(e) => return Err(format!("could not write the SSP target/ssp/{}.ssp: {e}", ssp::SYSTEM).into()),
     }
     println!("platforms: {}", platforms.join("; "));
     Ok(())

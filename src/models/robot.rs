@@ -1,0 +1,489 @@
+//! Any serial arm from a URDF as a controller FMU and a plant FMU. The interface of each is the
+//! paper's FMU's, crossed with the arm's n joints: every per-joint variable `x[1]`, `x[2]` of
+//! ArmController / ArmPlant becomes `x[1]` … `x[n]` (units per joint type: rad or m, N·m or N),
+//! the paper's own arm parameters (m1 … I2, g, its friction and disturbance switches, its fitted
+//! fault signs) give way to the URDF's, and what a chain needs is added (payload, gravity vector,
+//! URDF friction, a constant fault size). One declaration, `declare`, serves the packager, which
+//! writes the XML, and the instance, which rebuilds it from the FMU's resources and checks the GUID.
+
+use super::controller::{ArmController, NominalArm, SampledController};
+use super::joints::{read, Names};
+use super::plant::{ArmPlant, SimulatedArm, TrueArm};
+use crate::core::chain::{Chain, JointKind, MassProperties};
+use crate::core::num::Num;
+use crate::core::trajectory::Reference;
+use crate::core::uncertainty::{FaultTiming, JointFault, JointUncertainty};
+use crate::fmi2::description::{model_description, ModelHeader};
+use crate::fmu::description::*;
+use crate::urdf::{self, Robot};
+use nalgebra::{Matrix3, Vector3};
+use sha2::{Digest, Sha256};
+use std::path::Path;
+use std::sync::Mutex;
+
+/// The largest number of joints a robot FMU may have: each count is its own compiled model.
+pub const MAX_JOINTS: usize = 7;
+
+/// The files a robot FMU carries in `resources/`.
+pub const URDF_RESOURCE: &str = "arm.urdf";
+pub const SETTINGS_RESOURCE: &str = "arm.ini";
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Role {
+    Controller,
+    Plant,
+}
+
+impl Role {
+    pub const ALL: [Role; 2] = [Role::Controller, Role::Plant];
+
+    fn suffix(self) -> &'static str {
+        match self {
+            Role::Controller => "Controller",
+            Role::Plant => "Plant",
+        }
+    }
+
+    fn template(self) -> &'static ModelDescription {
+        match self {
+            Role::Controller => ArmController::DESCRIPTION,
+            Role::Plant => ArmPlant::DESCRIPTION,
+        }
+    }
+
+    /// The paper's arm parameters, which a URDF replaces.
+    fn paper_only(self, base: &str) -> bool {
+        const ARM: [&str; 9] = ["m1", "m2", "l1", "l2", "r1", "r2", "I1", "I2", "g"];
+        ARM.contains(&base) || (self == Role::Plant && ["friction", "disturbance", "fault_scale"].contains(&base))
+    }
+}
+
+/// A robot's FMU as the packager names it: the arm, its name and where it came from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RobotSpec {
+    pub name: String,
+    /// The URDF's file name, for messages and the documentation.
+    pub file: String,
+    pub urdf: String,
+    /// The tip link the user asked for, if any.
+    pub tip: Option<String>,
+    pub robot: Robot,
+}
+
+impl RobotSpec {
+    /// Parses `urdf` (named `file`) to `tip`; the name defaults to the URDF's robot name.
+    pub fn new(file: &str, urdf: &str, name: Option<&str>, tip: Option<&str>) -> Result<RobotSpec, String> {
+        let robot = urdf::parse(file, urdf, tip).map_err(|e| e.to_string())?;
+        if robot.joints.is_empty() || robot.joints.len() > MAX_JOINTS {
+            return Err(format!(
+                "{file}: the chain from {} to {} has {} movable joints; robot FMUs have 1 to {MAX_JOINTS}",
+                robot.root, robot.tip, robot.joints.len()
+            ));
+        }
+        let name = match name {
+            Some(n) => n.to_string(),
+            None => {
+                let mut chars = robot.name.chars();
+                chars.next().map(|c| c.to_uppercase().chain(chars).collect()).unwrap_or_default()
+            }
+        };
+        let valid = name.chars().next().is_some_and(|c| c.is_ascii_alphabetic()) && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+        if !valid {
+            return Err(format!("the FMU name \"{name}\" must start with a letter and hold only letters, digits and _ (give one with --name)"));
+        }
+        Ok(RobotSpec { name, file: file.to_string(), urdf: urdf.to_string(), tip: tip.map(str::to_string), robot })
+    }
+
+    /// resources/arm.ini: what, besides the URDF, rebuilds this spec.
+    pub fn settings(&self) -> String {
+        format!("name={}\nfile={}\ntip={}\n", self.name, self.file, self.robot.tip)
+    }
+
+    /// The spec an FMU's resources folder holds.
+    pub fn from_resources(resources: &Path) -> Result<RobotSpec, String> {
+        let read = |name: &str| std::fs::read_to_string(resources.join(name)).map_err(|e| format!("cannot read {}: {e}", resources.join(name).display()));
+        let settings = read(SETTINGS_RESOURCE)?;
+        let field = |key: &str| settings.lines().find_map(|l| l.strip_prefix(key)?.strip_prefix('=')).map(str::trim);
+        let (Some(name), Some(file), Some(tip)) = (field("name"), field("file"), field("tip")) else {
+            return Err(format!("{SETTINGS_RESOURCE} lacks name, file or tip"));
+        };
+        RobotSpec::new(file, &read(URDF_RESOURCE)?, Some(name), Some(tip))
+    }
+
+    pub fn model_identifier(&self, role: Role) -> String {
+        format!("{}{}", self.name, role.suffix())
+    }
+}
+
+fn split_index(name: &str) -> (&str, Option<usize>) {
+    match name.strip_suffix(']').and_then(|s| s.rsplit_once('[')) {
+        Some((base, index)) => (base, index.parse().ok()),
+        None => (name, None),
+    }
+}
+
+/// A per-joint unit for a prismatic joint.
+fn linear(unit: &str) -> &str {
+    match unit {
+        "rad" => "m",
+        "rad/s" => "m/s",
+        "rad/s2" => "m/s2",
+        "N.m" => "N",
+        "N.m.s/rad" => "N.s/m",
+        other => other,
+    }
+}
+
+fn declared(name: String, kind: Kind, causality: Causality, variability: Variability, start: f64, unit: &str, description: String) -> Declared {
+    Declared { name, kind, causality, variability, min: f64::NEG_INFINITY, max: f64::INFINITY, start, unit: unit.into(), description, depends_on: Vec::new() }
+}
+
+/// The inputs each output of a robot controller depends on directly (as the paper's XML says
+/// for two joints): the torque on every joint's q and reference, through M(q).
+const CONTROLLER_DEPENDENCIES: &[(&str, &[&str])] =
+    &[("tau", &["q", "q_ref", "qdot_ref", "qddot_ref"]), ("q_hat", &["q"]), ("q_des", &["q", "q_ref"]), ("e", &["q", "q_ref"])];
+
+/// The interface of `role` for this arm: the paper's crossed with its joints, plus the chain's own.
+pub fn declare(role: Role, spec: &RobotSpec) -> Vec<Declared> {
+    let template = role.template();
+    let joints = &spec.robot.joints;
+    let n = joints.len();
+    let per_joint = |base: &str| {
+        let has = |i: usize| template.variables.iter().any(|v| v.name == format!("{base}[{i}]"));
+        has(1) && has(2) && !has(3)
+    };
+    let mut out = Vec::new();
+    for v in template.variables {
+        let (base, index) = split_index(v.name);
+        if role.paper_only(base) {
+            continue;
+        }
+        let copy = |name: String, unit: &str, description: String| Declared {
+            name,
+            kind: v.kind,
+            causality: v.causality,
+            variability: v.variability,
+            min: v.min,
+            max: v.max,
+            start: v.start,
+            unit: unit.into(),
+            description,
+            depends_on: Vec::new(),
+        };
+        match index {
+            Some(1) if per_joint(base) => {
+                for (i, joint) in joints.iter().enumerate() {
+                    let unit = if joint.joint.kind == JointKind::Prismatic { linear(v.unit) } else { v.unit };
+                    let description = format!("{} ({})", v.description.replace("joint 1", &format!("joint {}", i + 1)), joint.name);
+                    let mut d = copy(format!("{base}[{}]", i + 1), unit, description);
+                    match base {
+                        // The URDF's effort limit, where it gives one.
+                        "tau_max" | "actuator.tau_max" => d.start = joint.effort.filter(|e| *e > 0.0).unwrap_or(v.start),
+                        // The paper's sizes were fitted to its arm; a chain starts fault-free in size.
+                        "abrupt.theta" => {
+                            d.start = 0.0;
+                            d.description = format!("Constant size Theta of the abrupt fault on joint {} ({})", i + 1, joint.name);
+                        }
+                        _ => {}
+                    }
+                    out.push(d);
+                }
+            }
+            Some(_) if per_joint(base) => {}
+            _ => {
+                let mut d = copy(v.name.to_string(), v.unit, v.description.replace("2-DOF", &format!("{n}-joint")));
+                if base == "reference" {
+                    (d.min, d.max, d.start) = (2.0, 2.0, 2.0);
+                    d.description = "Reference: 2 = external (the inputs q_ref, qdot_ref, qddot_ref); the paper's trajectory (1) exists for the paper's arm only".into();
+                }
+                out.push(d);
+            }
+        }
+    }
+    let (causality, variability) = (Causality::Parameter, Variability::Fixed);
+    let whose = match role {
+        Role::Controller => "the controller's nominal model",
+        Role::Plant => "the true arm",
+    };
+    let last = joints.last().map(|j| j.child_link.as_str()).unwrap_or_default();
+    out.push(declared("payload.mass".into(), Kind::Real, causality, variability, 0.0, "kg", format!("Payload mass that {whose} adds to the last moving link {last}")));
+    for (k, axis) in ["x", "y", "z"].iter().enumerate() {
+        out.push(declared(format!("payload.com[{}]", k + 1), Kind::Real, causality, variability, 0.0, "m", format!("Payload centre of mass, {axis} in the frame of {last}")));
+    }
+    for (k, (axis, g)) in [("x", 0.0), ("y", 0.0), ("z", -9.81)].iter().enumerate() {
+        out.push(declared(format!("gravity[{}]", k + 1), Kind::Real, causality, variability, *g, "m/s2", format!("Acceleration of free fall in {whose}, {axis} in the base frame {} (URDF convention)", spec.robot.root)));
+    }
+    if role == Role::Plant {
+        for (i, joint) in joints.iter().enumerate() {
+            let prismatic = joint.joint.kind == JointKind::Prismatic;
+            let unit = if prismatic { "N.s/m" } else { "N.m.s/rad" };
+            let mut d = declared(format!("friction.viscous[{}]", i + 1), Kind::Real, causality, variability, joint.damping, unit, format!("Viscous friction coefficient of joint {} ({}; URDF dynamics damping)", i + 1, joint.name));
+            d.min = 0.0;
+            out.push(d);
+        }
+        for (i, joint) in joints.iter().enumerate() {
+            let unit = if joint.joint.kind == JointKind::Prismatic { "N" } else { "N.m" };
+            let mut d = declared(format!("friction.coulomb[{}]", i + 1), Kind::Real, causality, variability, joint.friction, unit, format!("Coulomb friction of joint {} ({}; URDF dynamics friction)", i + 1, joint.name));
+            d.min = 0.0;
+            out.push(d);
+        }
+        for (i, joint) in joints.iter().enumerate() {
+            let unit = if joint.joint.kind == JointKind::Prismatic { "m/s2" } else { "rad/s2" };
+            out.push(declared(format!("incipient.theta[{}]", i + 1), Kind::Real, causality, variability, 0.0, unit, format!("Constant size Theta of the incipient fault on joint {} ({}): the paper's state-dependent Theta belongs to its 2-DOF arm", i + 1, joint.name)));
+        }
+    }
+    if role == Role::Controller {
+        let position = |out: &[Declared], name: &str| out.iter().position(|d| d.name == name);
+        for (output, inputs) in CONTROLLER_DEPENDENCIES {
+            let depends_on: Vec<usize> =
+                inputs.iter().flat_map(|base| (1..=n).map(move |i| format!("{base}[{i}]"))).filter_map(|name| position(&out, &name)).collect();
+            for i in 1..=n {
+                if let Some(k) = position(&out, &format!("{output}[{i}]")) {
+                    out[k].depends_on = depends_on.clone();
+                }
+            }
+        }
+    }
+    out
+}
+
+fn guid_of(text: &str) -> String {
+    let h = Sha256::digest(text.as_bytes());
+    let x: String = h.iter().take(16).map(|b| format!("{b:02x}")).collect();
+    format!("{{{}-{}-{}-{}-{}}}", &x[0..8], &x[8..12], &x[12..16], &x[16..20], &x[20..32])
+}
+
+const LOG_CATEGORIES: [(&str, &str); 6] = [
+    ("logStatusWarning", "Messages of calls that return fmi2Warning"),
+    ("logStatusDiscard", "Messages of calls that return fmi2Discard"),
+    ("logStatusError", "Messages of calls that return fmi2Error"),
+    ("logStatusFatal", "Messages of calls that return fmi2Fatal"),
+    ("logCalls", "Every FMI function call with its arguments"),
+    ("logAll", "All of the categories above"),
+];
+
+/// One robot FMU's interface, built once per process and kept for its lifetime (an instance's
+/// variables are `&'static`; a process holds a handful of robots).
+#[derive(Debug)]
+pub struct RobotInterface {
+    pub role: Role,
+    pub spec: RobotSpec,
+    pub description: &'static ModelDescription,
+}
+
+fn leak(text: String) -> &'static str {
+    Box::leak(text.into_boxed_str())
+}
+
+/// The declaration, its FMI 2.0 XML and GUID (the hash of the XML) for `role` of this arm.
+pub fn xml(role: Role, spec: &RobotSpec) -> (Vec<Declared>, String, String) {
+    let declared = declare(role, spec);
+    let template = role.template();
+    let identifier = spec.model_identifier(role);
+    let r = &spec.robot;
+    let what = match role {
+        Role::Controller => "Extended state observer and computed-torque fault-tolerant controller (Tran et al., Actuators 2024, 13, 207)",
+        Role::Plant => "Rigid-body model with friction and injected actuator faults",
+    };
+    let description = format!("{what} for the {}-joint arm {} ({}, chain {} to {})", r.joints.len(), r.name, spec.file, r.root, r.tip);
+    let header = ModelHeader { model_name: &identifier, model_identifier: &identifier, description: &description, stop_time: template.default_stop_time, step_size: template.default_step_size };
+    let text = model_description(&header, &declared, &LOG_CATEGORIES);
+    let guid = guid_of(&text);
+    (declared, text.replace("@GUID@", &guid), guid)
+}
+
+fn build(role: Role, spec: RobotSpec) -> RobotInterface {
+    let (declared, text, guid) = xml(role, &spec);
+    let mut slots = [0usize; 3];
+    let variables: Vec<Variable> = declared
+        .iter()
+        .enumerate()
+        .map(|(k, d)| {
+            let store = match d.kind {
+                Kind::Real => 0,
+                Kind::Integer | Kind::Enumeration => 1,
+                Kind::Boolean => 2,
+            };
+            let slot = slots[store];
+            slots[store] += 1;
+            let feeds_through = d.causality == Causality::Input && declared.iter().any(|o| o.depends_on.contains(&k));
+            Variable {
+                name: leak(d.name.clone()),
+                value_reference: k as u32 + 1,
+                kind: d.kind,
+                slot,
+                causality: d.causality,
+                variability: d.variability,
+                min: d.min,
+                max: d.max,
+                items: &[],
+                feeds_through,
+                start: d.start,
+                unit: leak(d.unit.clone()),
+                description: leak(d.description.clone()),
+            }
+        })
+        .collect();
+    let positions: Vec<u32> = (0..=variables.len() as u32).map(|vr| if vr == 0 { u32::MAX } else { vr - 1 }).collect();
+    let variables: &'static [Variable] = Box::leak(variables.into_boxed_slice());
+    let computed: Vec<usize> = variables
+        .iter()
+        .filter(|v| v.kind == Kind::Real && matches!(v.causality, Causality::Output | Causality::CalculatedParameter))
+        .map(|v| v.slot)
+        .collect();
+    let template = role.template();
+    let description = Box::leak(Box::new(ModelDescription {
+        model_identifier: leak(spec.model_identifier(role)),
+        guid: leak(guid),
+        xml: leak(text),
+        variables,
+        positions: Box::leak(positions.into_boxed_slice()),
+        computed_reals: Box::leak(computed.into_boxed_slice()),
+        log_categories: Box::leak(LOG_CATEGORIES.map(|c| c.0).to_vec().into_boxed_slice()),
+        default_stop_time: template.default_stop_time,
+        default_step_size: template.default_step_size,
+    }));
+    RobotInterface { role, spec, description }
+}
+
+/// The robot interfaces built so far in this process.
+static INTERFACES: Mutex<Vec<&'static RobotInterface>> = Mutex::new(Vec::new());
+
+/// The interface of `role` for this arm, built on first use.
+pub fn interface(role: Role, spec: &RobotSpec) -> &'static RobotInterface {
+    let mut built = INTERFACES.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+    if let Some(found) = built.iter().find(|i| i.role == role && i.spec == *spec) {
+        return found;
+    }
+    let made: &'static RobotInterface = Box::leak(Box::new(build(role, spec.clone())));
+    built.push(made);
+    made
+}
+
+/// The values of a robot FMU's variables, and the interface they belong to.
+#[derive(Debug, Clone)]
+pub struct RobotStore {
+    pub interface: &'static RobotInterface,
+    real: Vec<f64>,
+    integer: Vec<i32>,
+    boolean: Vec<bool>,
+}
+
+impl PartialEq for RobotStore {
+    fn eq(&self, other: &Self) -> bool {
+        std::ptr::eq(self.interface, other.interface) && self.real == other.real && self.integer == other.integer && self.boolean == other.boolean
+    }
+}
+
+impl RobotStore {
+    /// The declared start values.
+    pub fn start(interface: &'static RobotInterface) -> RobotStore {
+        let mut store = RobotStore { interface, real: Vec::new(), integer: Vec::new(), boolean: Vec::new() };
+        for v in interface.description.variables {
+            match v.kind {
+                Kind::Real => store.real.push(v.start),
+                Kind::Integer | Kind::Enumeration => store.integer.push(v.start as i32),
+                Kind::Boolean => store.boolean.push(v.start != 0.0),
+            }
+        }
+        store
+    }
+
+    fn robot(&self) -> &'static Robot {
+        &self.interface.spec.robot
+    }
+}
+
+impl ValueStore for RobotStore {
+    fn description(&self) -> &'static ModelDescription {
+        self.interface.description
+    }
+    fn real(&self) -> &[f64] {
+        &self.real
+    }
+    fn real_mut(&mut self) -> &mut [f64] {
+        &mut self.real
+    }
+    fn integer(&self) -> &[i32] {
+        &self.integer
+    }
+    fn integer_mut(&mut self) -> &mut [i32] {
+        &mut self.integer
+    }
+    fn boolean(&self) -> &[bool] {
+        &self.boolean
+    }
+    fn boolean_mut(&mut self) -> &mut [bool] {
+        &mut self.boolean
+    }
+}
+
+/// The URDF's chain under `gravity[1..3]`, with `payload.mass` at `payload.com` on its last link.
+fn chain<const N: usize>(store: &RobotStore) -> Result<Chain<N>, String> {
+    let names = Names(store.description());
+    let r = store.real();
+    let gravity = Vector3::from(read(r, &names.joints::<3>("gravity")?).into_owned());
+    let mass = r[names.slot("payload.mass")?];
+    let centre = Vector3::from(read(r, &names.joints::<3>("payload.com")?).into_owned());
+    let robot = store.robot();
+    let mut chain = robot.chain::<N>(gravity).ok_or_else(|| format!("the arm has {} joints, not {N}", robot.joints.len()))?;
+    if mass != 0.0 {
+        let last = &mut chain.joints[N - 1];
+        let with_payload = urdf::combine(&last.link, &MassProperties { mass, centre, inertia: Matrix3::zeros() });
+        // A negative payload can remove no more than the link has: M(q) must stay positive definite.
+        let inertia_ok = with_payload.inertia.symmetric_eigenvalues().iter().all(|&l| l >= 0.0);
+        if !(with_payload.mass > 0.0 && inertia_ok) {
+            return Err(format!(
+                "payload.mass = {} kg at payload.com = ({}, {}, {}) m leaves the last link {} with mass {} kg{}: M(q) would not be positive definite",
+                Num(mass), Num(centre.x), Num(centre.y), Num(centre.z), robot.joints[N - 1].child_link, Num(with_payload.mass),
+                if inertia_ok { "" } else { " and an indefinite inertia" }
+            ));
+        }
+        last.link = with_payload;
+        chain = Chain::new(chain.joints, gravity);
+    }
+    Ok(chain)
+}
+
+/// An arm from a URDF with N joints.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct UrdfArm<const N: usize>;
+
+impl<const N: usize> NominalArm<N> for UrdfArm<N> {
+    type Store = RobotStore;
+    type Arm = Chain<N>;
+
+    fn nominal(store: &RobotStore) -> Result<Chain<N>, String> {
+        chain(store)
+    }
+
+    fn trajectory(_: f64) -> Option<Reference<N>> {
+        None
+    }
+}
+
+impl<const N: usize> TrueArm<N> for UrdfArm<N> {
+    type Store = RobotStore;
+    type Arm = Chain<N>;
+    type Uncertainty = JointUncertainty<N>;
+
+    fn arm(store: &RobotStore) -> Result<Chain<N>, String> {
+        chain(store)
+    }
+
+    fn uncertainty(store: &RobotStore) -> Result<JointUncertainty<N>, String> {
+        let names = Names(store.description());
+        let r = store.real();
+        let joints = |base: &str| names.joints::<N>(base).map(|slots| read(r, &slots));
+        let fault = match store.integer()[names.slot("fault")?] {
+            0 => JointFault::None,
+            1 => JointFault::Active { timing: FaultTiming { onset: joints("incipient.Tf")?, rate: joints("incipient.rate")? }, theta: joints("incipient.theta")? },
+            2 => JointFault::Active { timing: FaultTiming { onset: joints("abrupt.Tf")?, rate: joints("abrupt.rate")? }, theta: joints("abrupt.theta")? },
+            other => return Err(format!("fault = {other} is not none (0), incipient (1) or abrupt (2)")),
+        };
+        Ok(JointUncertainty { viscous: joints("friction.viscous")?, coulomb: joints("friction.coulomb")?, fault })
+    }
+}
+
+pub type RobotController<const N: usize> = SampledController<N, UrdfArm<N>>;
+pub type RobotPlant<const N: usize> = SimulatedArm<N, UrdfArm<N>>;
