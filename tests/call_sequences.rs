@@ -246,6 +246,16 @@ proptest! {
     }
 
     #[test]
+    fn random_robot_controller_sequences_follow_the_table(ops in prop::collection::vec(op(), 1..40)) {
+        check_sequence(Which::RobotController, ops)?;
+    }
+
+    #[test]
+    fn random_robot_plant_sequences_follow_the_table(ops in prop::collection::vec(op(), 1..40)) {
+        check_sequence(Which::RobotPlant, ops)?;
+    }
+
+    #[test]
     fn random_closed_loop_sequences_follow_the_table(ops in prop::collection::vec(op(), 1..40)) {
         check_sequence(Which::ClosedLoop, ops)?;
     }

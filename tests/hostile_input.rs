@@ -467,4 +467,14 @@ proptest! {
     fn extreme_closed_loop_values_never_hang_or_yield_garbage((values, phase, steps) in case(Which::ClosedLoop)) {
         returns_within(LIVENESS, move || run_case(Which::ClosedLoop, values, phase, steps));
     }
+
+    #[test]
+    fn extreme_robot_controller_values_never_hang_or_yield_garbage((values, phase, steps) in case(Which::RobotController)) {
+        returns_within(LIVENESS, move || run_case(Which::RobotController, values, phase, steps));
+    }
+
+    #[test]
+    fn extreme_robot_plant_values_never_hang_or_yield_garbage((values, phase, steps) in case(Which::RobotPlant)) {
+        returns_within(LIVENESS, move || run_case(Which::RobotPlant, values, phase, steps));
+    }
 }

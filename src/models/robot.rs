@@ -275,7 +275,7 @@ fn leak(text: String) -> &'static str {
     Box::leak(text.into_boxed_str())
 }
 
-/// The declaration, its FMI 2.0 XML and GUID (the hash of the XML) for `role` of this arm.
+/// The declaration, its FMI 2.0 XML and GUID (the hash of the XML and the URDF) for `role`.
 pub fn xml(role: Role, spec: &RobotSpec) -> (Vec<Declared>, String, String) {
     let declared = declare(role, spec);
     let template = role.template();
@@ -288,7 +288,9 @@ pub fn xml(role: Role, spec: &RobotSpec) -> (Vec<Declared>, String, String) {
     let description = format!("{what} for the {}-joint arm {} ({}, chain {} to {})", r.joints.len(), r.name, spec.file, r.root, r.tip);
     let header = ModelHeader { model_name: &identifier, model_identifier: &identifier, description: &description, stop_time: template.default_stop_time, step_size: template.default_step_size };
     let text = model_description(&header, &declared, &LOG_CATEGORIES);
-    let guid = guid_of(&text);
+    // The XML shows the interface, not the masses: the GUID covers the URDF too, so that an FMU
+    // whose resources/arm.urdf was edited is refused rather than run as another arm.
+    let guid = guid_of(&(text.clone() + &spec.urdf));
     (declared, text.replace("@GUID@", &guid), guid)
 }
 

@@ -8,7 +8,9 @@ use ftc_fmu::fmi2::*;
 use ftc_fmu::models::closed_loop::ArmClosedLoop;
 use ftc_fmu::models::controller::ArmController;
 use ftc_fmu::models::plant::ArmPlant;
+use ftc_fmu::models::robot::{self, RobotSpec, Role};
 use std::ffi::CString;
+use std::path::PathBuf;
 use std::sync::{Mutex, Once};
 
 pub const OK: fmi2Status = fmi2Status_fmi2OK;
@@ -61,15 +63,56 @@ pub enum Which {
     Controller,
     Plant,
     ClosedLoop,
+    /// The robot FMUs of tests/urdf/three_joint_arm.urdf (revolute, revolute, prismatic).
+    RobotController,
+    RobotPlant,
+    /// The robot FMUs of robots/paper_arm.urdf: the paper's arm through the generic chain.
+    PaperUrdfController,
+    PaperUrdfPlant,
+}
+
+/// The test robots: (name, file, URDF).
+const TEST_ROBOT: (&str, &str, &str) = ("ThreeJoint", "three_joint_arm.urdf", include_str!("../urdf/three_joint_arm.urdf"));
+const PAPER_URDF: (&str, &str, &str) = ("PaperUrdf", "paper_arm.urdf", include_str!("../../robots/paper_arm.urdf"));
+
+/// A robot as the packager makes it.
+pub fn robot_spec((name, file, urdf): (&str, &str, &str)) -> RobotSpec {
+    RobotSpec::new(file, urdf, Some(name), None).expect("the test URDF is valid")
+}
+
+/// A resources folder holding the robot, as its FMUs carry it.
+pub fn robot_resources(robot: (&str, &str, &str)) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("ftc-fmu-test-{}-{}", robot.0, std::process::id()));
+    static WRITTEN: Mutex<Vec<String>> = Mutex::new(Vec::new());
+    let mut written = WRITTEN.lock().unwrap();
+    if !written.contains(&robot.0.to_string()) {
+        std::fs::create_dir_all(&dir).unwrap();
+        let spec = robot_spec(robot);
+        std::fs::write(dir.join(robot::URDF_RESOURCE), &spec.urdf).unwrap();
+        std::fs::write(dir.join(robot::SETTINGS_RESOURCE), spec.settings()).unwrap();
+        written.push(robot.0.to_string());
+    }
+    dir
 }
 
 impl Which {
-    pub fn guid(self) -> &'static str {
+    fn robot(self) -> Option<(Role, (&'static str, &'static str, &'static str))> {
         match self {
-            Which::Controller => ArmController::DESCRIPTION.guid,
-            Which::Plant => ArmPlant::DESCRIPTION.guid,
-            Which::ClosedLoop => ArmClosedLoop::DESCRIPTION.guid,
+            Which::RobotController => Some((Role::Controller, TEST_ROBOT)),
+            Which::RobotPlant => Some((Role::Plant, TEST_ROBOT)),
+            Which::PaperUrdfController => Some((Role::Controller, PAPER_URDF)),
+            Which::PaperUrdfPlant => Some((Role::Plant, PAPER_URDF)),
+            _ => None,
         }
+    }
+
+    pub fn guid(self) -> &'static str {
+        self.description().guid
+    }
+
+    /// The resource location to instantiate with (a file URI), if the model needs one.
+    pub fn resource_location(self) -> Option<CString> {
+        self.robot().map(|(_, robot)| CString::new(format!("file://{}", robot_resources(robot).display())).unwrap())
     }
     /// Value reference by variable name.
     pub fn vr(self, name: &str) -> u32 {
@@ -92,9 +135,9 @@ impl Fmu {
         let callbacks = Box::new(callbacks());
         let cname = CString::new(name).unwrap();
         let guid = CString::new(which.guid()).unwrap();
-        let c = unsafe {
-            fmi2Instantiate(cname.as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &*callbacks, 0, 0)
-        };
+        let resources = which.resource_location();
+        let location = resources.as_ref().map_or(std::ptr::null(), |r| r.as_ptr());
+        let c = unsafe { fmi2Instantiate(cname.as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), location, &*callbacks, 0, 0) };
         assert!(!c.is_null(), "instantiate failed: {:?}", messages(name));
         Fmu { c, name: name.to_string(), which, _callbacks: callbacks }
     }
@@ -263,6 +306,10 @@ impl Which {
             Which::Controller => ArmController::DESCRIPTION,
             Which::Plant => ArmPlant::DESCRIPTION,
             Which::ClosedLoop => ArmClosedLoop::DESCRIPTION,
+            _ => {
+                let (role, robot) = self.robot().expect("a robot");
+                robot::interface(role, &robot_spec(robot)).description
+            }
         }
     }
 }
