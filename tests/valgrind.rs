@@ -10,6 +10,7 @@ use ftc_fmu::fmi2::*;
 use ftc_fmu::models::closed_loop::ArmClosedLoop;
 use ftc_fmu::models::controller::ArmController;
 use ftc_fmu::models::plant::ArmPlant;
+use ftc_fmu::models::robot::{self, RobotSpec, Role};
 use std::ffi::CString;
 use std::ptr;
 
@@ -17,8 +18,9 @@ fn check(status: fmi2Status, what: &str) {
     assert_eq!(status, fmi2Status_fmi2OK, "{what}");
 }
 
-unsafe fn cycle(guid: &CString, name: &CString, callbacks: &fmi2CallbackFunctions) {
-    let c = fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), ptr::null(), callbacks, 0, 0);
+unsafe fn cycle(guid: &CString, name: &CString, resources: &Option<CString>, callbacks: &fmi2CallbackFunctions) {
+    let location = resources.as_ref().map_or(ptr::null(), |r| r.as_ptr());
+    let c = fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), location, callbacks, 0, 0);
     assert!(!c.is_null());
     check(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), "setup");
     check(fmi2EnterInitializationMode(c), "enter");
@@ -64,15 +66,25 @@ fn lifecycle_cycles() {
         stepFinished: None,
         componentEnvironment: ptr::null_mut(),
     };
+    // A robot FMU reads its arm from its resources: a 3-joint arm from the tests' URDF.
+    let spec = RobotSpec::new("three_joint_arm.urdf", include_str!("urdf/three_joint_arm.urdf"), Some("ThreeJoint"), None).unwrap();
+    let dir = std::env::temp_dir().join(format!("ftc-fmu-valgrind-robot-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join(robot::URDF_RESOURCE), &spec.urdf).unwrap();
+    std::fs::write(dir.join(robot::SETTINGS_RESOURCE), spec.settings()).unwrap();
+    let resources = Some(CString::new(format!("file://{}", dir.display())).unwrap());
+    let guid = |role| CString::new(robot::interface(role, &spec).description.guid).unwrap();
     let models = [
-        (CString::new(ArmController::DESCRIPTION.guid).unwrap(), CString::new("stress-controller").unwrap()),
-        (CString::new(ArmPlant::DESCRIPTION.guid).unwrap(), CString::new("stress-plant").unwrap()),
-        (CString::new(ArmClosedLoop::DESCRIPTION.guid).unwrap(), CString::new("stress-closed-loop").unwrap()),
+        (CString::new(ArmController::DESCRIPTION.guid).unwrap(), CString::new("stress-controller").unwrap(), None),
+        (CString::new(ArmPlant::DESCRIPTION.guid).unwrap(), CString::new("stress-plant").unwrap(), None),
+        (CString::new(ArmClosedLoop::DESCRIPTION.guid).unwrap(), CString::new("stress-closed-loop").unwrap(), None),
+        (guid(Role::Controller), CString::new("stress-robot-controller").unwrap(), resources.clone()),
+        (guid(Role::Plant), CString::new("stress-robot-plant").unwrap(), resources.clone()),
     ];
     let rounds: usize = std::env::var("LIFECYCLE_ROUNDS").ok().and_then(|s| s.parse().ok()).unwrap_or(1000);
     for _ in 0..rounds {
-        for (guid, name) in &models {
-            unsafe { cycle(guid, name, &callbacks) };
+        for (guid, name, resources) in &models {
+            unsafe { cycle(guid, name, resources, &callbacks) };
         }
     }
     println!("{rounds} instantiate/free cycles of each FMU completed");
