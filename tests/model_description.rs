@@ -48,3 +48,24 @@ fn inconsistent_descriptions_are_refused_with_a_clear_message() {
     }
     assert!(refusal("ArmPlant", CONTROLLER).unwrap().contains("modelIdentifier must be \"ArmPlant\""));
 }
+
+/// The paper's descriptions are generated from the declaration that robot FMUs are crossed
+/// from; the checked-in files are that output, so the interface stays reviewable. With
+/// UPDATE_DESCRIPTIONS=1 the test rewrites them instead (then rebuild: build.rs reads them).
+#[test]
+fn the_checked_in_descriptions_are_what_the_declarations_generate() {
+    for model in ["ArmController", "ArmPlant"] {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("modelDescription").join(format!("{model}.xml"));
+        let generated = ftc_fmu::models::declaration::paper_xml(model).unwrap();
+        if std::env::var_os("UPDATE_DESCRIPTIONS").is_some() {
+            std::fs::write(&path, &generated).unwrap();
+            continue;
+        }
+        let checked_in = std::fs::read_to_string(&path).unwrap();
+        assert!(
+            checked_in == generated,
+            "{} differs from what src/models/declaration.rs generates; run `UPDATE_DESCRIPTIONS=1 cargo test --test model_description` and review the diff",
+            path.display()
+        );
+    }
+}

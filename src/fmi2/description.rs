@@ -11,6 +11,8 @@ pub struct ModelHeader<'a> {
     pub description: &'a str,
     pub stop_time: f64,
     pub step_size: f64,
+    /// An XML comment after the declaration, if any.
+    pub comment: Option<&'a str>,
 }
 
 /// The base units of the units our models use.
@@ -57,6 +59,9 @@ pub fn model_description(header: &ModelHeader, variables: &[Declared], log_categ
     let mut x = String::new();
     let h = header;
     writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#).unwrap();
+    if let Some(comment) = h.comment {
+        writeln!(x, "<!--\n  {}\n-->", comment.replace("--", "- -")).unwrap();
+    }
     writeln!(
         x,
         r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="@GUID@" description="{}" author="ftc-fmu" version="{}" generationTool="ftc-fmu (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">"#,
@@ -121,9 +126,10 @@ pub fn model_description(header: &ModelHeader, variables: &[Declared], log_categ
             Kind::Integer | Kind::Enumeration => format!("<Integer{attributes}{}/>", start(number(v.start))),
             Kind::Boolean => format!("<Boolean{}/>", start((v.start != 0.0).to_string())),
         };
+        let initial = if computed { r#" initial="calculated""# } else { "" };
         writeln!(
             x,
-            r#"    <ScalarVariable name="{}" valueReference="{}" causality="{causality}" variability="{variability}" description="{}">{element}</ScalarVariable>"#,
+            r#"    <ScalarVariable name="{}" valueReference="{}" causality="{causality}" variability="{variability}"{initial} description="{}">{element}</ScalarVariable>"#,
             escape(&v.name),
             k + 1,
             escape(&v.description)

@@ -3,6 +3,7 @@
 
 pub mod closed_loop;
 pub mod controller;
+pub mod declaration;
 mod joints;
 pub mod pass_through;
 pub mod plant;

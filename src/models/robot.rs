@@ -1,12 +1,12 @@
-//! Any serial arm from a URDF as a controller FMU and a plant FMU. The interface of each is the
-//! paper's FMU's, crossed with the arm's n joints: every per-joint variable `x[1]`, `x[2]` of
-//! ArmController / ArmPlant becomes `x[1]` … `x[n]` (units per joint type: rad or m, N·m or N),
-//! the paper's own arm parameters (m1 … I2, g, its friction and disturbance switches, its fitted
-//! fault signs) give way to the URDF's, and what a chain needs is added (payload, gravity vector,
-//! URDF friction, a constant fault size). One declaration, `declare`, serves the packager, which
-//! writes the XML, and the instance, which rebuilds it from the FMU's resources and checks the GUID.
+//! Any serial arm from a URDF as a controller FMU and a plant FMU. Their interfaces are the
+//! declarations of models/declaration.rs crossed with the arm's n joints (units per joint type:
+//! rad or m, N·m or N, starts from the URDF's limits and dynamics): what the paper's FMUs have
+//! per joint, without the paper arm's own parameters, with a chain's (payload, gravity vector,
+//! URDF friction, a constant fault size). The same declaration serves the packager, which writes
+//! the XML, and the instance, which rebuilds it from the FMU's resources and checks the GUID.
 
 use super::controller::{ArmController, NominalArm, SampledController};
+use super::declaration::{self, Arm, ArmFacts, JointFacts, LOG_CATEGORIES};
 use super::joints::{read, Names};
 use super::plant::{ArmPlant, SimulatedArm, TrueArm};
 use crate::core::chain::{Chain, JointKind, MassProperties};
@@ -51,11 +51,6 @@ impl Role {
         }
     }
 
-    /// The paper's arm parameters, which a URDF replaces.
-    fn paper_only(self, base: &str) -> bool {
-        const ARM: [&str; 9] = ["m1", "m2", "l1", "l2", "r1", "r2", "I1", "I2", "g"];
-        ARM.contains(&base) || (self == Role::Plant && ["friction", "disturbance", "fault_scale"].contains(&base))
-    }
 }
 
 /// A robot's FMU as the packager names it: the arm, its name and where it came from.
@@ -115,136 +110,29 @@ impl RobotSpec {
     }
 }
 
-fn split_index(name: &str) -> (&str, Option<usize>) {
-    match name.strip_suffix(']').and_then(|s| s.rsplit_once('[')) {
-        Some((base, index)) => (base, index.parse().ok()),
-        None => (name, None),
-    }
+/// What the declaration needs of this arm.
+fn facts(spec: &RobotSpec) -> ArmFacts {
+    let r = &spec.robot;
+    let joints = r
+        .joints
+        .iter()
+        .map(|j| JointFacts { name: Some(j.name.clone()), prismatic: j.joint.kind == JointKind::Prismatic, effort: j.effort, damping: j.damping, friction: j.friction })
+        .collect();
+    ArmFacts { arm: Arm::Chain, joints, last_link: r.joints.last().map(|j| j.child_link.clone()).unwrap_or_default(), root: r.root.clone() }
 }
 
-/// A per-joint unit for a prismatic joint.
-fn linear(unit: &str) -> &str {
-    match unit {
-        "rad" => "m",
-        "rad/s" => "m/s",
-        "rad/s2" => "m/s2",
-        "N.m" => "N",
-        "N.m.s/rad" => "N.s/m",
-        other => other,
-    }
-}
-
-fn declared(name: String, kind: Kind, causality: Causality, variability: Variability, start: f64, unit: &str, description: String) -> Declared {
-    Declared { name, kind, causality, variability, min: f64::NEG_INFINITY, max: f64::INFINITY, start, unit: unit.into(), description, depends_on: Vec::new() }
-}
-
-/// The inputs each output of a robot controller depends on directly (as the paper's XML says
-/// for two joints): the torque on every joint's q and reference, through M(q).
-const CONTROLLER_DEPENDENCIES: &[(&str, &[&str])] =
-    &[("tau", &["q", "q_ref", "qdot_ref", "qddot_ref"]), ("q_hat", &["q"]), ("q_des", &["q", "q_ref"]), ("e", &["q", "q_ref"])];
-
-/// The interface of `role` for this arm: the paper's crossed with its joints, plus the chain's own.
+/// The interface of `role` for this arm: the declaration crossed with its joints.
 pub fn declare(role: Role, spec: &RobotSpec) -> Vec<Declared> {
-    let template = role.template();
-    let joints = &spec.robot.joints;
-    let n = joints.len();
-    let per_joint = |base: &str| {
-        let has = |i: usize| template.variables.iter().any(|v| v.name == format!("{base}[{i}]"));
-        has(1) && has(2) && !has(3)
+    let entries = match role {
+        Role::Controller => declaration::CONTROLLER,
+        Role::Plant => declaration::PLANT,
     };
-    let mut out = Vec::new();
-    for v in template.variables {
-        let (base, index) = split_index(v.name);
-        if role.paper_only(base) {
-            continue;
-        }
-        let copy = |name: String, unit: &str, description: String| Declared {
-            name,
-            kind: v.kind,
-            causality: v.causality,
-            variability: v.variability,
-            min: v.min,
-            max: v.max,
-            start: v.start,
-            unit: unit.into(),
-            description,
-            depends_on: Vec::new(),
-        };
-        match index {
-            Some(1) if per_joint(base) => {
-                for (i, joint) in joints.iter().enumerate() {
-                    let unit = if joint.joint.kind == JointKind::Prismatic { linear(v.unit) } else { v.unit };
-                    let description = format!("{} ({})", v.description.replace("joint 1", &format!("joint {}", i + 1)), joint.name);
-                    let mut d = copy(format!("{base}[{}]", i + 1), unit, description);
-                    match base {
-                        // The URDF's effort limit, where it gives one.
-                        "tau_max" | "actuator.tau_max" => d.start = joint.effort.filter(|e| *e > 0.0).unwrap_or(v.start),
-                        // The paper's sizes were fitted to its arm; a chain starts fault-free in size.
-                        "abrupt.theta" => {
-                            d.start = 0.0;
-                            d.description = format!("Constant size Theta of the abrupt fault on joint {} ({})", i + 1, joint.name);
-                        }
-                        _ => {}
-                    }
-                    out.push(d);
-                }
-            }
-            Some(_) if per_joint(base) => {}
-            _ => {
-                let mut d = copy(v.name.to_string(), v.unit, v.description.replace("2-DOF", &format!("{n}-joint")));
-                if base == "reference" {
-                    (d.min, d.max, d.start) = (2.0, 2.0, 2.0);
-                    d.description = "Reference: 2 = external (the inputs q_ref, qdot_ref, qddot_ref); the paper's trajectory (1) exists for the paper's arm only".into();
-                }
-                out.push(d);
-            }
-        }
+    let mut declared = declaration::cross(entries, &facts(spec));
+    if let Some(reference) = declared.iter_mut().find(|d| d.name == "reference") {
+        (reference.min, reference.max, reference.start) = (2.0, 2.0, 2.0);
+        reference.description = "Reference: 2 = external (the inputs q_ref, qdot_ref, qddot_ref); the paper's trajectory (1) exists for the paper's arm only".into();
     }
-    let (causality, variability) = (Causality::Parameter, Variability::Fixed);
-    let whose = match role {
-        Role::Controller => "the controller's nominal model",
-        Role::Plant => "the true arm",
-    };
-    let last = joints.last().map(|j| j.child_link.as_str()).unwrap_or_default();
-    out.push(declared("payload.mass".into(), Kind::Real, causality, variability, 0.0, "kg", format!("Payload mass that {whose} adds to the last moving link {last}")));
-    for (k, axis) in ["x", "y", "z"].iter().enumerate() {
-        out.push(declared(format!("payload.com[{}]", k + 1), Kind::Real, causality, variability, 0.0, "m", format!("Payload centre of mass, {axis} in the frame of {last}")));
-    }
-    for (k, (axis, g)) in [("x", 0.0), ("y", 0.0), ("z", -9.81)].iter().enumerate() {
-        out.push(declared(format!("gravity[{}]", k + 1), Kind::Real, causality, variability, *g, "m/s2", format!("Acceleration of free fall in {whose}, {axis} in the base frame {} (URDF convention)", spec.robot.root)));
-    }
-    if role == Role::Plant {
-        for (i, joint) in joints.iter().enumerate() {
-            let prismatic = joint.joint.kind == JointKind::Prismatic;
-            let unit = if prismatic { "N.s/m" } else { "N.m.s/rad" };
-            let mut d = declared(format!("friction.viscous[{}]", i + 1), Kind::Real, causality, variability, joint.damping, unit, format!("Viscous friction coefficient of joint {} ({}; URDF dynamics damping)", i + 1, joint.name));
-            d.min = 0.0;
-            out.push(d);
-        }
-        for (i, joint) in joints.iter().enumerate() {
-            let unit = if joint.joint.kind == JointKind::Prismatic { "N" } else { "N.m" };
-            let mut d = declared(format!("friction.coulomb[{}]", i + 1), Kind::Real, causality, variability, joint.friction, unit, format!("Coulomb friction of joint {} ({}; URDF dynamics friction)", i + 1, joint.name));
-            d.min = 0.0;
-            out.push(d);
-        }
-        for (i, joint) in joints.iter().enumerate() {
-            let unit = if joint.joint.kind == JointKind::Prismatic { "m/s2" } else { "rad/s2" };
-            out.push(declared(format!("incipient.theta[{}]", i + 1), Kind::Real, causality, variability, 0.0, unit, format!("Constant size Theta of the incipient fault on joint {} ({}): the paper's state-dependent Theta belongs to its 2-DOF arm", i + 1, joint.name)));
-        }
-    }
-    if role == Role::Controller {
-        let position = |out: &[Declared], name: &str| out.iter().position(|d| d.name == name);
-        for (output, inputs) in CONTROLLER_DEPENDENCIES {
-            let depends_on: Vec<usize> =
-                inputs.iter().flat_map(|base| (1..=n).map(move |i| format!("{base}[{i}]"))).filter_map(|name| position(&out, &name)).collect();
-            for i in 1..=n {
-                if let Some(k) = position(&out, &format!("{output}[{i}]")) {
-                    out[k].depends_on = depends_on.clone();
-                }
-            }
-        }
-    }
-    out
+    declared
 }
 
 fn guid_of(text: &str) -> String {
@@ -252,15 +140,6 @@ fn guid_of(text: &str) -> String {
     let x: String = h.iter().take(16).map(|b| format!("{b:02x}")).collect();
     format!("{{{}-{}-{}-{}-{}}}", &x[0..8], &x[8..12], &x[12..16], &x[16..20], &x[20..32])
 }
-
-const LOG_CATEGORIES: [(&str, &str); 6] = [
-    ("logStatusWarning", "Messages of calls that return fmi2Warning"),
-    ("logStatusDiscard", "Messages of calls that return fmi2Discard"),
-    ("logStatusError", "Messages of calls that return fmi2Error"),
-    ("logStatusFatal", "Messages of calls that return fmi2Fatal"),
-    ("logCalls", "Every FMI function call with its arguments"),
-    ("logAll", "All of the categories above"),
-];
 
 /// One robot FMU's interface, built once per process and kept for its lifetime (an instance's
 /// variables are `&'static`; a process holds a handful of robots).
@@ -286,7 +165,7 @@ pub fn xml(role: Role, spec: &RobotSpec) -> (Vec<Declared>, String, String) {
         Role::Plant => "Rigid-body model with friction and injected actuator faults",
     };
     let description = format!("{what} for the {}-joint arm {} ({}, chain {} to {})", r.joints.len(), r.name, spec.file, r.root, r.tip);
-    let header = ModelHeader { model_name: &identifier, model_identifier: &identifier, description: &description, stop_time: template.default_stop_time, step_size: template.default_step_size };
+    let header = ModelHeader { model_name: &identifier, model_identifier: &identifier, description: &description, stop_time: template.default_stop_time, step_size: template.default_step_size, comment: None };
     let text = model_description(&header, &declared, &LOG_CATEGORIES);
     // The XML shows the interface, not the masses: the GUID covers the URDF too, so that an FMU
     // whose resources/arm.urdf was edited is refused rather than run as another arm.
