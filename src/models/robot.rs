@@ -288,7 +288,10 @@ pub fn xml(role: Role, spec: &RobotSpec) -> (Vec<Declared>, String, String) {
     let description = format!("{what} for the {}-joint arm {} ({}, chain {} to {})", r.joints.len(), r.name, spec.file, r.root, r.tip);
     let header = ModelHeader { model_name: &identifier, model_identifier: &identifier, description: &description, stop_time: template.default_stop_time, step_size: template.default_step_size };
     let text = model_description(&header, &declared, &LOG_CATEGORIES);
-    let guid = guid_of(&text);
+    // The XML names no mass, length or inertia: the GUID hashes the URDF and its settings too, so
+    // that an FMU whose resources/arm.urdf was edited (other dynamics behind the same interface)
+    // is refused at instantiation rather than simulating an arm its description does not document.
+    let guid = guid_of(&format!("{text}\n{}\n{}", spec.urdf, spec.settings()));
     (declared, text.replace("@GUID@", &guid), guid)
 }
 
