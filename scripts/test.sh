@@ -1,9 +1,14 @@
 #!/usr/bin/env bash
 # Every test: the Rust unit and integration tests, then the packaged FMUs through fmpy,
-# fmutool and libcosim (pytest).
+# fmutool and libcosim (pytest), with the robot FMUs of example-robot-data's UR5 and Panda and of
+# the small prismatic test URDF packaged beside the paper's.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/setup.sh
 cargo test --release
 cargo run --release --bin package
+robots=.venv/lib/python3.11/site-packages/cmeel.prefix/share/example-robot-data/robots
+cargo run --release --quiet --bin package -- --urdf "$robots/ur_description/urdf/ur5_robot.urdf" --name UR5
+cargo run --release --quiet --bin package -- --urdf "$robots/panda_description/urdf/panda.urdf" --tip panda_link8 --name Panda
+cargo run --release --quiet --bin package -- --urdf tests/urdf/pitfalls/prismatic.urdf --name Prism
 .venv/bin/python -m pytest tests/python -q
