@@ -14,7 +14,7 @@ Cases (10 s each by default):
   payload+balanced   the same with the `balanced` preset (presets/balanced.ssv)
 
 Writes results/robots.md (robot, law, case, RMSE) and results/robot_ur5.png, results/robot_panda.png
-(q vs q_ref per joint, proposed law, abrupt case). The controller gains are the paper's defaults:
+(abrupt case: q vs q_ref per joint under the proposed law, and q - q_des per joint for each law). The controller gains are the paper's defaults:
 the computed-torque law and the ESO work in acceleration units through the nominal M(q), so they
 carry over to these arms unchanged.
 
@@ -162,8 +162,8 @@ def study(arms=("ur5", "panda"), stop_time: float = 10.0, fault_time: float = 5.
                 r = run(arm, law, case, stop_time, fault_time)
                 e = max(float(np.max(np.abs(r.plant[f"q[{i}]"] - r.controller[f"q_des[{i}]"]))) for i in range(1, arm.n + 1))
                 rows[(arm.name, law, case)] = (rmse(r), rmse(r, fault_time), e, bounded(r))
-                if law == "Proposed" and case == "abrupt":
-                    kept[key] = r
+                if case == "abrupt":
+                    kept.setdefault(key, {})[law] = r
                 print(f"{arm.name:6s} {law:9s} {case:17s} RMSE {rows[(arm.name, law, case)][0]:.3e} rad", flush=True)
     return rows, kept
 
@@ -181,7 +181,8 @@ def write_table(rows, path: Path, stop_time: float, fault_time: float) -> None:
         "Cases: *fault-free*; *abrupt*: fault = 2 on joints 2 and 3 (abrupt.theta = -8, -9 rad/s2,",
         f"abrupt.Tf = {fault_time:g} s; the other joints fault-free); *payload*: the plant carries",
         f"{PAYLOAD_SHARE:.0%} of its last link's mass as an unmodelled payload (the controller's payload.mass = 0);",
-        "*payload+balanced*: the same with presets/balanced.ssv.",
+        "*payload+balanced*: the same with presets/balanced.ssv (its 1 s start ramp removes most of the start",
+        "transient that the other rows' whole-run RMSE and max |e| hold: the reference starts moving at t = 0).",
         "",
         f"RMSE of q - q_des (rad), RMS over the joints; over the whole run and over t >= {fault_time:g} s; max |e| over",
         "the run and whether the run stayed finite with every |e| <= 0.5 rad.",
@@ -194,22 +195,32 @@ def write_table(rows, path: Path, stop_time: float, fault_time: float) -> None:
     path.write_text("\n".join(lines) + "\n")
 
 
-def plot(key: str, r: master.Run, path: Path) -> None:
+def plot(key: str, runs: dict, path: Path, fault_time: float) -> None:
+    """Left: q vs q_ref per joint (proposed law); right: q - q_des per joint for each law (abrupt case)."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     arm = ARMS[key]
-    fig, axes = plt.subplots(arm.n, 1, figsize=(8, 1.6 * arm.n), sharex=True)
+    r = runs["Proposed"]
+    fig, axes = plt.subplots(arm.n, 2, figsize=(12, 1.6 * arm.n), sharex=True)
     q_ref = np.array([arm.reference(t)[0] for t in r.t])
-    for i, ax in enumerate(axes, 1):
-        ax.plot(r.t, q_ref[:, i - 1], "k--", lw=1, label="q_ref")
-        ax.plot(r.t, r.plant[f"q[{i}]"], lw=1, label="q")
-        ax.set_ylabel(f"q[{i}] (rad)")
-    axes[0].legend(loc="upper right", fontsize=8)
-    axes[0].set_title(f"{arm.name}: proposed law, abrupt fault on joints 2 and 3")
-    axes[-1].set_xlabel("t (s)")
+    for i in range(1, arm.n + 1):
+        left, right = axes[i - 1]
+        left.plot(r.t, q_ref[:, i - 1], "k--", lw=1.5, label="q_ref")
+        left.plot(r.t, r.plant[f"q[{i}]"], lw=1, label="q (proposed)")
+        left.set_ylabel(f"q[{i}] (rad)")
+        for law, run_ in runs.items():
+            right.plot(run_.t, 1e3 * (run_.plant[f"q[{i}]"] - run_.controller[f"q_des[{i}]"]), lw=0.8, label=law)
+        right.axvline(fault_time, color="grey", lw=0.5)
+        right.set_ylabel(f"e[{i}] (mrad)")
+    axes[0, 0].legend(loc="upper right", fontsize=8)
+    axes[0, 1].legend(loc="upper right", fontsize=8)
+    axes[0, 0].set_title(f"{arm.name}: q vs q_ref (proposed law)")
+    axes[0, 1].set_title(f"q - q_des, abrupt fault on joints 2 and 3 from {fault_time:g} s")
+    axes[-1, 0].set_xlabel("t (s)")
+    axes[-1, 1].set_xlabel("t (s)")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -227,8 +238,8 @@ def main(argv=None):
     RESULTS.mkdir(exist_ok=True)
     rows, kept = study(stop_time=args.stop, fault_time=args.fault_time)
     write_table(rows, RESULTS / "robots.md", args.stop, args.fault_time)
-    for key, r in kept.items():
-        plot(key, r, RESULTS / f"robot_{key}.png")
+    for key, runs in kept.items():
+        plot(key, runs, RESULTS / f"robot_{key}.png", args.fault_time)
     print(f"wrote {RESULTS / 'robots.md'}")
 
 
