@@ -34,8 +34,9 @@ const OK: Outcome = Ok(Status::Ok);
 const TIME_TOLERANCE: f64 = 1e-9;
 const STEP_FRACTION: f64 = 1e-3;
 
-/// Sets of at most this many inputs between steps are written in place (see `set_inputs_in_place`).
-const IN_PLACE: usize = 8;
+/// Sets of at most this many inputs between steps are written in place (see `set_inputs_in_place`):
+/// enough for a 7-joint arm's reference (q_ref, qdot_ref, qddot_ref) in one call.
+const IN_PLACE: usize = 32;
 
 /// Whether a and b are the same communication point of a master stepping by h: equal up to the
 /// rounding of a sum of steps (a few ulps of t), and never more apart than a fraction of h.
