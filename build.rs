@@ -26,8 +26,9 @@ fn main() {
     println!("cargo:rerun-if-changed=build.rs");
     println!("cargo:rerun-if-changed=modelDescription");
     let out_dir = std::env::var("OUT_DIR").expect("cargo sets OUT_DIR");
-    // The FMU binary exports the FMI functions and nothing else: fmi-sys carries a #[no_mangle]
-    // helper of its own (callback_log) that would otherwise leak into the dynamic symbol table.
+    // The FMU binary exports the FMI functions (FMI 2.0's and FMI 3.0's: one library serves
+    // both FMUs of a model) and nothing else: fmi-sys carries a #[no_mangle] helper of its own
+    // (callback_log) that would otherwise leak into the dynamic symbol table.
     // A version script is an ELF linker's tool: only Linux targets get it. Windows gets a
     // module-definition file naming exactly the exported FMI functions; GNU ld merges it with the
     // one rustc writes (which lists callback_log too), so scripts/win64-gcc, the linker that
@@ -35,15 +36,20 @@ fn main() {
     match std::env::var("CARGO_CFG_TARGET_OS").as_deref() {
         Ok("linux") => {
             let exports = Path::new(&out_dir).join("exports.map");
-            std::fs::write(&exports, "{\n  global: fmi2*;\n  local: callback_log; *;\n};\n").expect("OUT_DIR is writable");
+            std::fs::write(&exports, "{\n  global: fmi2*; fmi3*;\n  local: callback_log; *;\n};\n").expect("OUT_DIR is writable");
             println!("cargo:rustc-cdylib-link-arg=-Wl,--version-script={}", exports.display());
         }
         Ok("windows") => {
-            let source = "src/fmi2/exports.rs";
-            println!("cargo:rerun-if-changed={source}");
-            let text = std::fs::read_to_string(source).unwrap_or_else(|e| fail(source, &format!("cannot read the file: {e}")));
-            let exports = Path::new(&out_dir).join("fmi2.def");
-            std::fs::write(&exports, module_definition(source, &text)).expect("OUT_DIR is writable");
+            let mut def = String::from("EXPORTS\n");
+            for (source, prefix) in EXPORTS {
+                println!("cargo:rerun-if-changed={source}");
+                let text = std::fs::read_to_string(source).unwrap_or_else(|e| fail(source, &format!("cannot read the file: {e}")));
+                for name in exported_functions(source, &text, prefix) {
+                    writeln!(def, "    {name}").unwrap();
+                }
+            }
+            let exports = Path::new(&out_dir).join("fmi.def");
+            std::fs::write(&exports, def).expect("OUT_DIR is writable");
             println!("cargo:rustc-cdylib-link-arg={}", exports.display());
         }
         _ => {}
@@ -75,12 +81,14 @@ fn emit(out_dir: &str, model: &str, path: &str, text: &str) {
     std::fs::write(&out, code).unwrap_or_else(|e| fail(path, &format!("cannot write {out:?}: {e}")));
 }
 
-/// The module-definition file exporting the functions that `exports` marks `#[no_mangle]`: the
-/// line after each attribute declares one `extern "C" fn fmi2...`.
-fn module_definition(path: &str, exports: &str) -> String {
-    let mut def = String::from("EXPORTS\n");
+/// The source files of the exported functions, and the prefix every one of them has.
+const EXPORTS: [(&str, &str); 2] = [("src/fmi2/exports.rs", "fmi2"), ("src/fmi3/exports.rs", "fmi3")];
+
+/// The functions that `exports` marks `#[no_mangle]`, for the module-definition file: the line
+/// after each attribute declares one `extern "C" fn <prefix>...`.
+fn exported_functions<'a>(path: &str, exports: &'a str, prefix: &str) -> Vec<&'a str> {
+    let mut names = Vec::new();
     let mut lines = exports.lines();
-    let mut count = 0;
     while let Some(line) = lines.next() {
         if line.trim() != "#[no_mangle]" {
             continue;
@@ -90,16 +98,15 @@ fn module_definition(path: &str, exports: &str) -> String {
             .split_once("extern \"C\" fn ")
             .map(|(_, rest)| rest.split(|c: char| !c.is_ascii_alphanumeric() && c != '_').next().unwrap_or_default())
             .unwrap_or_default();
-        if !name.starts_with("fmi2") {
-            fail(path, &format!("a #[no_mangle] item that is not an extern \"C\" fn fmi2*: {next:?}"));
+        if !name.starts_with(prefix) {
+            fail(path, &format!("a #[no_mangle] item that is not an extern \"C\" fn {prefix}*: {next:?}"));
         }
-        writeln!(def, "    {name}").unwrap();
-        count += 1;
+        names.push(name);
     }
-    if count == 0 {
-        fail(path, "no #[no_mangle] extern \"C\" fn fmi2* found to export");
+    if names.is_empty() {
+        fail(path, &format!("no #[no_mangle] extern \"C\" fn {prefix}* found to export"));
     }
-    def
+    names
 }
 
 fn guid_of(text: &str) -> String {

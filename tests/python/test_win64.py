@@ -77,7 +77,9 @@ def test_win64_binary_exports_what_the_linux64_one_does(fmu, tmp_path):
     # fmi-sys's #[no_mangle] callback_log is the one name that used to leak (scripts/win64-gcc).
     assert "callback_log" not in windows
     assert windows == linux
-    assert len(windows) == 34 and all(name.startswith("fmi2") for name in windows)
+    # The 34 FMI 2.0 co-simulation functions and the 75 of FMI 3.0 (one library serves both FMUs).
+    assert sum(name.startswith("fmi2") for name in windows) == 34
+    assert sum(name.startswith("fmi3") for name in windows) == 75 and len(windows) == 109
 
 
 def port_in_use(port):

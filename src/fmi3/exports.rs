@@ -1,0 +1,1278 @@
+//! The exported FMI 3.0 functions. Each is a thin shell around [`call`]: catch panics, check the
+//! instance pointer and the calling-sequence table, check the arguments, translate FMI 3.0 value
+//! references (arrays) into the scalars of the value layer, dispatch to the instance, and turn
+//! the result into a status, a log message and a state. Their safety contract is the FMI 3.0
+//! standard's: pointers as the standard defines them.
+#![allow(clippy::missing_safety_doc)]
+
+use super::description::{type_name, Layout};
+use super::logger::Fmi3Sink;
+use super::state::{self, Function, State};
+use crate::fmu::description::Kind;
+use crate::fmu::instance::{Dialect, Failure, Outcome, Slave};
+use crate::fmu::logger::{Category, LogSink, Logger};
+use crate::fmu::panics;
+use crate::fmu::status::Status;
+use crate::models::registry::{self, Component};
+use fmi_sys::fmi3::*;
+use std::any::Any;
+use std::ffi::{c_char, CStr};
+use std::path::PathBuf;
+use std::ptr;
+use std::sync::Arc;
+
+const FMI3: Dialect = Dialect { prefix: "fmi3", types: ["Float64", "Int32", "Boolean"], sets_stop_time: "fmi3EnterInitializationMode" };
+
+/// What an `fmi3Instance` points to: the model's instance and its variables as FMI 3.0 sees them.
+struct Instance {
+    slave: Component,
+    layout: Arc<Layout>,
+}
+
+/// What an `fmi3FMUState` points to.
+struct SavedState {
+    guid: &'static str,
+    simulation: Box<dyn Any + Send>,
+}
+
+/// Runs one FMI call on an instance: the single place where the state machine, logging and
+/// panic containment live.
+///
+/// # Safety
+/// `instance` is NULL or a pointer returned by `fmi3InstantiateCoSimulation` and not yet freed.
+unsafe fn call(instance: fmi3Instance, function: Function, describe: impl FnOnce() -> String, body: impl FnOnce(&mut Instance) -> Outcome) -> fmi3Status {
+    if instance.is_null() {
+        // No instance, so no logger to tell: the status is all the host gets.
+        return fmi3Status_fmi3Error;
+    }
+    let this = &mut *(instance as *mut Instance);
+    let outcome = panics::contain(|| {
+        let state = this.slave.state();
+        if this.slave.logger().enabled(Category::Calls) {
+            this.slave.logger().log(Status::Ok, Category::Calls, &format!("{} {} in state {}", function.name(), describe(), state::name(state)));
+        }
+        if !function.allowed_in(state) {
+            let mut message = format!("illegal call in state {}", state::name(state));
+            if !function.only_elsewhere().is_empty() {
+                message += &format!(" ({})", function.only_elsewhere());
+            }
+            return Err(Failure::error(message));
+        }
+        body(this)
+    });
+    match outcome {
+        Ok(Ok(status)) => status as fmi3Status,
+        Ok(Err(failure)) => {
+            let category = Category::of_status(failure.status);
+            this.slave.logger().log(failure.status, category, &format!("{}: {}", function.name(), failure.message));
+            match failure.status {
+                // Nothing leads out of Fatal, not even another error.
+                _ if this.slave.state() == State::Fatal => {}
+                Status::Error => this.slave.set_state(State::Terminated),
+                Status::Fatal => this.slave.set_state(State::Fatal),
+                // fmi3Discard: "the FMU is in the same state as before the call".
+                _ => {}
+            }
+            failure.status as fmi3Status
+        }
+        Err(panic) => {
+            this.slave.set_state(State::Fatal);
+            let text = format!("{}: internal error, the instance is unusable: {panic}", function.name());
+            // The logger is the host's code; if it panics too, only the status is left.
+            let _ = panics::contain(|| this.slave.logger().log(Status::Fatal, Category::StatusFatal, &text));
+            fmi3Status_fmi3Fatal
+        }
+    }
+}
+
+/// Why a C array of n elements at p cannot be a slice: NULL while holding elements, or a
+/// count no array in memory can have.
+fn refuse_array<T>(p: *const T, n: usize, what: &str) -> Result<(), Failure> {
+    if p.is_null() {
+        return Err(Failure::error(format!("{what} is NULL but {n} elements were announced")));
+    }
+    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
+        return Err(Failure::error(format!("{what}: {n} elements cannot be an array in memory")));
+    }
+    Ok(())
+}
+
+/// A slice from a C array, refusing NULL when it must hold elements.
+unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Failure> {
+    if n == 0 {
+        return Ok(&[]);
+    }
+    refuse_array(p, n, what)?;
+    Ok(std::slice::from_raw_parts(p, n))
+}
+
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Failure> {
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    refuse_array(p, n, what)?;
+    Ok(std::slice::from_raw_parts_mut(p, n))
+}
+
+/// An output argument, refusing NULL.
+unsafe fn out<'a, T>(p: *mut T, what: &str) -> Result<&'a mut T, Failure> {
+    p.as_mut().ok_or_else(|| Failure::error(format!("{what} is NULL")))
+}
+
+fn not_supported(what: &str) -> Outcome {
+    Err(Failure::error(what.to_string()))
+}
+
+/// The body of a function the table allows nowhere (it never runs).
+fn allowed_nowhere(function: Function) -> Outcome {
+    not_supported(function.only_elsewhere())
+}
+
+// ---------------------------------------------------------------------------------------------
+// Value references: FMI 3.0 variables onto the scalars of the value layer
+
+/// The FMI 2.0 scalar value references behind a call's FMI 3.0 ones, on the stack when few (the
+/// master loop's gets and sets allocate nothing).
+struct Scalars {
+    inline: [u32; Scalars::INLINE],
+    len: usize,
+    spilled: Vec<u32>,
+}
+
+impl Scalars {
+    const INLINE: usize = 64;
+
+    fn new() -> Scalars {
+        Scalars { inline: [0; Scalars::INLINE], len: 0, spilled: Vec::new() }
+    }
+
+    fn push(&mut self, vr: u32) {
+        if self.spilled.is_empty() && self.len < Scalars::INLINE {
+            self.inline[self.len] = vr;
+            self.len += 1;
+        } else {
+            if self.spilled.is_empty() {
+                self.spilled.extend_from_slice(&self.inline[..self.len]);
+            }
+            self.spilled.push(vr);
+        }
+    }
+
+    fn as_slice(&self) -> &[u32] {
+        if self.spilled.is_empty() {
+            &self.inline[..self.len]
+        } else {
+            &self.spilled
+        }
+    }
+}
+
+/// What a value reference names for a call serving `kind`, checked: a known FMI 3.0 variable (or
+/// the independent variable) of that type, readable or settable in this state.
+enum Target<'l> {
+    Time,
+    Variable(&'l super::description::Fmi3Variable),
+}
+
+fn unknown(layout: &Layout, model: &str, vr: u32) -> Failure {
+    // A value reference of an element other than an array's first is FMI 2.0's, not FMI 3.0's.
+    let element = layout.arrays().find_map(|a| a.elements.iter().position(|e| e.value_reference == vr).map(|k| (a, k)));
+    match element {
+        Some((array, k)) => Failure::error(format!(
+            "unknown value reference {vr}: in FMI 3.0 {} is element {} of the array {}, whose value reference is {}",
+            array.elements[k].name,
+            k + 1,
+            array.name,
+            array.value_reference
+        )),
+        None => Failure::error(format!("unknown value reference {vr} (the model {model} has no such variable)")),
+    }
+}
+
+fn target<'l>(inst: &'l Instance, vr: u32, kind: Kind, set: bool) -> Result<Target<'l>, Failure> {
+    let layout = &inst.layout;
+    let (name, found) = if vr == layout.time {
+        (layout.time_name.as_str(), Kind::Real)
+    } else {
+        let v = layout.get(vr).ok_or_else(|| unknown(layout, inst.slave.description().model_identifier, vr))?;
+        (v.name.as_str(), v.kind())
+    };
+    if type_name(found) != type_name(kind) {
+        let t = type_name(found);
+        return Err(Failure::error(format!(
+            "value reference {vr} ({name}) is of type {t}, not {}: use fmi3Get{t}/fmi3Set{t} for it",
+            type_name(kind)
+        )));
+    }
+    if vr == layout.time {
+        if set {
+            return Err(Failure::error(format!("cannot set {name} (value reference {vr}): it is the independent variable, which fmi3DoStep advances")));
+        }
+        return Ok(Target::Time);
+    }
+    let v = layout.get(vr).expect("found above");
+    if !set && v.computed() && inst.slave.state() == State::Instantiated {
+        return Err(Failure::error(format!(
+            "{name} (value reference {vr}) has no value before fmi3EnterInitializationMode: it is computed by the FMU ({:?}) and has no start value",
+            v.causality()
+        )));
+    }
+    Ok(Target::Variable(v))
+}
+
+/// The scalars behind `vrs`, checked for `kind`, and whether the independent variable is among
+/// them; refuses a call whose nValues is not the number of values these references hold.
+fn resolve(inst: &Instance, vrs: &[u32], n_values: usize, kind: Kind, set: bool) -> Result<(Scalars, bool), Failure> {
+    let mut scalars = Scalars::new();
+    let mut time = false;
+    let mut arrays = None;
+    for &vr in vrs {
+        match target(inst, vr, kind, set)? {
+            Target::Time => time = true,
+            Target::Variable(v) => {
+                if v.array && arrays.is_none() {
+                    arrays = Some(v);
+                }
+                for e in &v.elements {
+                    scalars.push(e.value_reference);
+                }
+            }
+        }
+    }
+    let expected = scalars.as_slice().len() + if time { vrs.iter().filter(|&&r| r == inst.layout.time).count() } else { 0 };
+    if expected != n_values {
+        let hint = arrays.map(|a| format!(" (an array counts all its elements: {} has {})", a.name, a.size())).unwrap_or_default();
+        return Err(Failure::error(format!("expects {expected} values for these value references, got {n_values}{hint}")));
+    }
+    Ok((scalars, time))
+}
+
+/// A failure of the value layer, its scalars named as FMI 3.0 names them.
+fn fmi3_terms(layout: &Layout, outcome: Outcome) -> Outcome {
+    outcome.map_err(|f| Failure { status: f.status, message: layout.in_fmi3_terms(&f.message) })
+}
+
+/// fmi3Get{Float64, Int32} and (through i32) fmi3GetBoolean: the values of the variables `vrs`,
+/// element by element; `time` gives the independent variable's value as a T.
+fn get_values<T: Copy>(
+    inst: &mut Instance,
+    vrs: &[u32],
+    values: &mut [T],
+    kind: Kind,
+    read: impl Fn(&mut dyn Slave, &[u32], &mut [T]) -> Outcome,
+    time: impl Fn(f64) -> T,
+) -> Outcome {
+    let (scalars, with_time) = resolve(inst, vrs, values.len(), kind, false)?;
+    if !with_time {
+        return fmi3_terms(&inst.layout, read(&mut *inst.slave, scalars.as_slice(), values));
+    }
+    // The independent variable among them: variable by variable.
+    let mut at = 0;
+    for &vr in vrs {
+        if vr == inst.layout.time {
+            values[at] = time(inst.slave.time());
+            at += 1;
+            continue;
+        }
+        let v = inst.layout.get(vr).expect("resolved");
+        let elements: Vec<u32> = v.elements.iter().map(|e| e.value_reference).collect();
+        fmi3_terms(&inst.layout, read(&mut *inst.slave, &elements, &mut values[at..at + elements.len()]))?;
+        at += elements.len();
+    }
+    Ok(Status::Ok)
+}
+
+/// fmi3Set{Float64, Int32, Boolean}: all values or none (the value layer sets transactionally).
+fn set_values<T: Copy>(inst: &mut Instance, vrs: &[u32], values: &[T], kind: Kind, write: impl Fn(&mut dyn Slave, &[u32], &[T]) -> Outcome) -> Outcome {
+    let (scalars, _) = resolve(inst, vrs, values.len(), kind, true)?;
+    fmi3_terms(&inst.layout, write(&mut *inst.slave, scalars.as_slice(), values))
+}
+
+/// The accessors of the types these models have no variables of: a no-op without value
+/// references, else an error naming the first.
+fn no_such_type(inst: &Instance, type_: &str, vrs: &[u32], n_values: usize) -> Outcome {
+    let layout = &inst.layout;
+    if let Some(&vr) = vrs.first() {
+        let what = if vr == layout.time {
+            format!("value reference {vr} ({}) is of type Float64, and these models have no {type_} variables (use fmi3GetFloat64 for it)", layout.time_name)
+        } else if let Some(v) = layout.get(vr) {
+            let t = v.type_name();
+            format!("value reference {vr} ({}) is of type {t}, and these models have no {type_} variables (use fmi3Get{t}/fmi3Set{t} for it)", v.name)
+        } else {
+            format!("unknown value reference {vr}: these models have no {type_} variables")
+        };
+        return Err(Failure::error(what));
+    }
+    if n_values != 0 {
+        return Err(Failure::error(format!("expects 0 values for these value references, got {n_values}")));
+    }
+    Ok(Status::Ok)
+}
+
+/// The Clock functions: a no-op without value references, else an error naming the first.
+fn no_clocks(inst: &Instance, vrs: &[u32]) -> Outcome {
+    match vrs.first() {
+        None => Ok(Status::Ok),
+        Some(&vr) => match inst.layout.get(vr) {
+            Some(v) => Err(Failure::error(format!("value reference {vr} ({}) is no Clock: these models have no Clocks", v.name))),
+            None => Err(Failure::error(format!("unknown value reference {vr}: these models have no Clocks"))),
+        },
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Inquiry, instantiation, logging
+
+#[no_mangle]
+pub extern "C" fn fmi3GetVersion() -> *const c_char {
+    c"3.0".as_ptr()
+}
+
+/// The logger of an instance being created: the host's callback (FMI 3.0 allows none).
+fn logger_for(name: &CStr, logging_on: bool, environment: fmi3InstanceEnvironment, log_message: fmi3LogMessageCallback) -> Logger {
+    let sink = log_message.map(|_| Arc::new(Fmi3Sink { callback: log_message, environment }) as Arc<dyn LogSink>);
+    Logger::new(sink, name, logging_on)
+}
+
+unsafe fn name_of<'a>(instance_name: fmi3String) -> &'a CStr {
+    if instance_name.is_null() {
+        c""
+    } else {
+        CStr::from_ptr(instance_name)
+    }
+}
+
+/// The resource folder FMI 3.0 passes as a plain path (with a trailing separator), or none.
+unsafe fn resource_folder(resource_path: fmi3String) -> Option<PathBuf> {
+    if resource_path.is_null() {
+        return None;
+    }
+    let bytes = CStr::from_ptr(resource_path).to_bytes();
+    if bytes.is_empty() {
+        return None;
+    }
+    #[cfg(unix)]
+    let path = PathBuf::from(<std::ffi::OsStr as std::os::unix::ffi::OsStrExt>::from_bytes(bytes));
+    #[cfg(not(unix))]
+    let path = PathBuf::from(String::from_utf8_lossy(bytes).into_owned());
+    Some(path)
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
+    instance_name: fmi3String,
+    instantiation_token: fmi3String,
+    resource_path: fmi3String,
+    _visible: fmi3Boolean,
+    logging_on: fmi3Boolean,
+    event_mode_used: fmi3Boolean,
+    _early_return_allowed: fmi3Boolean,
+    _required_intermediate_variables: *const fmi3ValueReference,
+    n_required_intermediate_variables: usize,
+    instance_environment: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+    _intermediate_update: fmi3IntermediateUpdateCallback,
+) -> fmi3Instance {
+    panics::install_hook();
+    let created = panics::contain(|| {
+        let name = name_of(instance_name);
+        let logger = logger_for(name, logging_on, instance_environment, log_message);
+        let refuse = |why: String| {
+            logger.error(&format!("fmi3InstantiateCoSimulation: {why}"));
+            None
+        };
+        if name.to_string_lossy().trim().is_empty() {
+            return refuse("the instance name is NULL, empty or blank".into());
+        }
+        if instantiation_token.is_null() {
+            return refuse("the instantiationToken is NULL".into());
+        }
+        if event_mode_used {
+            return refuse("eventModeUsed = true, but these FMUs have no Event Mode (hasEventMode=\"false\"): instantiate with eventModeUsed = false".into());
+        }
+        if n_required_intermediate_variables > 0 {
+            return refuse(format!(
+                "{n_required_intermediate_variables} requiredIntermediateVariables were given, but these FMUs provide no intermediate update (providesIntermediateUpdate=\"false\")"
+            ));
+        }
+        // earlyReturnAllowed is read and ignored: fmi3DoStep never returns early; the
+        // intermediateUpdate callback is never called.
+        let token = CStr::from_ptr(instantiation_token).to_string_lossy();
+        let resources = resource_folder(resource_path);
+        match registry::instantiate(&token, resources.as_deref(), logger.clone(), &FMI3) {
+            Ok(slave) => {
+                let layout = Layout::of(slave.description());
+                Some(Box::into_raw(Box::new(Instance { slave, layout })) as fmi3Instance)
+            }
+            Err(why) => refuse(format!("instantiationToken: {why}")),
+        }
+    });
+    created.ok().flatten().unwrap_or(ptr::null_mut())
+}
+
+/// Model Exchange and Scheduled Execution are refused, with the reason for the host.
+unsafe fn refuse_interface(function: &str, instance_name: fmi3String, logging_on: bool, environment: fmi3InstanceEnvironment, log_message: fmi3LogMessageCallback, interface: &str) -> fmi3Instance {
+    panics::install_hook();
+    let _ = panics::contain(|| {
+        let logger = logger_for(name_of(instance_name), logging_on, environment, log_message);
+        logger.error(&format!(
+            "{function}: these FMUs are co-simulation only: their modelDescription.xml has no <{interface}> (use fmi3InstantiateCoSimulation)"
+        ));
+    });
+    ptr::null_mut()
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3InstantiateModelExchange(
+    instance_name: fmi3String,
+    _instantiation_token: fmi3String,
+    _resource_path: fmi3String,
+    _visible: fmi3Boolean,
+    logging_on: fmi3Boolean,
+    instance_environment: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+) -> fmi3Instance {
+    refuse_interface("fmi3InstantiateModelExchange", instance_name, logging_on, instance_environment, log_message, "ModelExchange")
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
+    instance_name: fmi3String,
+    _instantiation_token: fmi3String,
+    _resource_path: fmi3String,
+    _visible: fmi3Boolean,
+    logging_on: fmi3Boolean,
+    instance_environment: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+    _clock_update: fmi3ClockUpdateCallback,
+    _lock_preemption: fmi3LockPreemptionCallback,
+    _unlock_preemption: fmi3UnlockPreemptionCallback,
+) -> fmi3Instance {
+    refuse_interface("fmi3InstantiateScheduledExecution", instance_name, logging_on, instance_environment, log_message, "ScheduledExecution")
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
+    if instance.is_null() {
+        return;
+    }
+    let status = call(instance, Function::FreeInstance, String::new, |_| Ok(Status::Ok));
+    if status == fmi3Status_fmi3OK {
+        // The host's logger and environment may be gone now: dropping logs nothing.
+        let _ = panics::contain(|| drop(Box::from_raw(instance as *mut Instance)));
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetDebugLogging(instance: fmi3Instance, logging_on: fmi3Boolean, n_categories: usize, categories: *const fmi3String) -> fmi3Status {
+    call(instance, Function::SetDebugLogging, || format!("(loggingOn={logging_on}, nCategories={n_categories})"), |s| {
+        let names = slice(categories, n_categories, "categories[]")?;
+        // Not reserved from n: a host's absurd count must not become an allocation.
+        let mut texts = Vec::new();
+        for &p in names {
+            if p.is_null() {
+                return Err(Failure::error("a category name is NULL"));
+            }
+            texts.push(CStr::from_ptr(p).to_string_lossy().into_owned());
+        }
+        s.slave.logger_mut().set_debug_logging(logging_on, texts.iter().map(String::as_str)).map_err(Failure::error)?;
+        Ok(Status::Ok)
+    })
+}
+
+// ---------------------------------------------------------------------------------------------
+// Life cycle
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EnterInitializationMode(
+    instance: fmi3Instance,
+    tolerance_defined: fmi3Boolean,
+    tolerance: fmi3Float64,
+    start_time: fmi3Float64,
+    stop_time_defined: fmi3Boolean,
+    stop_time: fmi3Float64,
+) -> fmi3Status {
+    let describe = || format!("(toleranceDefined={tolerance_defined}, tolerance={tolerance}, startTime={start_time}, stopTimeDefined={stop_time_defined}, stopTime={stop_time})");
+    call(instance, Function::EnterInitializationMode, describe, |s| {
+        // The tolerance is ignored, as a co-simulation FMU may: the plant's RK4 substeps and the
+        // controller's ticks have fixed sizes.
+        s.slave.setup_experiment(start_time, stop_time_defined.then_some(stop_time))?;
+        s.slave.enter_initialization_mode()
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status {
+    call(instance, Function::ExitInitializationMode, String::new, |s| s.slave.exit_initialization_mode())
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EnterEventMode(instance: fmi3Instance) -> fmi3Status {
+    call(instance, Function::EnterEventMode, String::new, |_| {
+        not_supported("these FMUs have no Event Mode (hasEventMode=\"false\"; fmi3InstantiateCoSimulation refuses eventModeUsed = true)")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {
+    call(instance, Function::Terminate, String::new, |s| s.slave.terminate())
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
+    call(instance, Function::Reset, String::new, |s| s.slave.reset())
+}
+
+// ---------------------------------------------------------------------------------------------
+// Getting and setting values: Float64, Int32 and Boolean variables exist
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetFloat64(instance: fmi3Instance, vr: *const fmi3ValueReference, n: usize, values: *mut fmi3Float64, n_values: usize) -> fmi3Status {
+    call(instance, Function::GetFloat64, || format!("(nValueReferences={n}, nValues={n_values})"), |s| {
+        let (vr, values) = (slice(vr, n, "valueReferences[]")?, slice_mut(values, n_values, "values[]")?);
+        get_values(s, vr, values, Kind::Real, |s, r, v| s.get_real(r, v), |t| t)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetInt32(instance: fmi3Instance, vr: *const fmi3ValueReference, n: usize, values: *mut fmi3Int32, n_values: usize) -> fmi3Status {
+    call(instance, Function::GetInt32, || format!("(nValueReferences={n}, nValues={n_values})"), |s| {
+        let (vr, values) = (slice(vr, n, "valueReferences[]")?, slice_mut(values, n_values, "values[]")?);
+        get_values(s, vr, values, Kind::Integer, |s, r, v| s.get_integer(r, v), |_| unreachable!("time is a Float64"))
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetBoolean(instance: fmi3Instance, vr: *const fmi3ValueReference, n: usize, values: *mut fmi3Boolean, n_values: usize) -> fmi3Status {
+    call(instance, Function::GetBoolean, || format!("(nValueReferences={n}, nValues={n_values})"), |s| {
+        // Written as bytes 0 or 1: fmi3Boolean is C's bool.
+        let (vr, values) = (slice(vr, n, "valueReferences[]")?, slice_mut(values as *mut u8, n_values, "values[]")?);
+        let mut ints = vec![0i32; values.len()];
+        get_values(s, vr, &mut ints, Kind::Boolean, |s, r, v| s.get_boolean(r, v), |_| unreachable!("time is a Float64"))?;
+        for (b, &i) in values.iter_mut().zip(&ints) {
+            *b = (i != 0) as u8;
+        }
+        Ok(Status::Ok)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetFloat64(instance: fmi3Instance, vr: *const fmi3ValueReference, n: usize, values: *const fmi3Float64, n_values: usize) -> fmi3Status {
+    call(instance, Function::SetFloat64, || format!("(nValueReferences={n}, nValues={n_values})"), |s| {
+        let (vr, values) = (slice(vr, n, "valueReferences[]")?, slice(values, n_values, "values[]")?);
+        set_values(s, vr, values, Kind::Real, |s, r, v| s.set_real(r, v))
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetInt32(instance: fmi3Instance, vr: *const fmi3ValueReference, n: usize, values: *const fmi3Int32, n_values: usize) -> fmi3Status {
+    call(instance, Function::SetInt32, || format!("(nValueReferences={n}, nValues={n_values})"), |s| {
+        let (vr, values) = (slice(vr, n, "valueReferences[]")?, slice(values, n_values, "values[]")?);
+        set_values(s, vr, values, Kind::Integer, |s, r, v| s.set_integer(r, v))
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetBoolean(instance: fmi3Instance, vr: *const fmi3ValueReference, n: usize, values: *const fmi3Boolean, n_values: usize) -> fmi3Status {
+    call(instance, Function::SetBoolean, || format!("(nValueReferences={n}, nValues={n_values})"), |s| {
+        // Read as bytes, any non-zero one true: a C bool from a careless host is no Rust bool.
+        let (vr, values) = (slice(vr, n, "valueReferences[]")?, slice(values as *const u8, n_values, "values[]")?);
+        let ints: Vec<i32> = values.iter().map(|&b| (b != 0) as i32).collect();
+        set_values(s, vr, &ints, Kind::Boolean, |s, r, v| s.set_boolean(r, v))
+    })
+}
+
+// The types these models have no variables of: a no-op without value references, else an
+// error naming the first.
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetFloat32(instance: fmi3Instance, vr: *const fmi3ValueReference, n: usize, values: *mut fmi3Float32, n_values: usize) -> fmi3Status {
+    call(instance, Function::GetFloat32, || format!("(nValueReferences={n}, nValues={n_values})"), |s| {
+        let vr = slice(vr, n, "valueReferences[]")?;
+        slice_mut(values, n_values, "values[]")?;
+        no_such_type(s, "Float32", vr, n_values)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetInt8(instance: fmi3Instance, vr: *const fmi3ValueReference, n: usize, values: *mut fmi3Int8, n_values: usize) -> fmi3Status {
+    call(instance, Function::GetInt8, || format!("(nValueReferences={n}, nValues={n_values})"), |s| {
+        let vr = slice(vr, n, "valueReferences[]")?;
+        slice_mut(values, n_values, "values[]")?;
+        no_such_type(s, "Int8", vr, n_values)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetUInt8(instance: fmi3Instance, vr: *const fmi3ValueReference, n: usize, values: *mut fmi3UInt8, n_values: usize) -> fmi3Status {
+    call(instance, Function::GetUInt8, || format!("(nValueReferences={n}, nValues={n_values})"), |s| {
+        let vr = slice(vr, n, "valueReferences[]")?;
+        slice_mut(values, n_values, "values[]")?;
+        no_such_type(s, "UInt8", vr, n_values)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetInt16(instance: fmi3Instance, vr: *const fmi3ValueReference, n: usize, values: *mut fmi3Int16, n_values: usize) -> fmi3Status {
+    call(instance, Function::GetInt16, || format!("(nValueReferences={n}, nValues={n_values})"), |s| {
+        let vr = slice(vr, n, "valueReferences[]")?;
+        slice_mut(values, n_values, "values[]")?;
+        no_such_type(s, "Int16", vr, n_values)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetUInt16(instance: fmi3Instance, vr: *const fmi3ValueReference, n: usize, values: *mut fmi3UInt16, n_values: usize) -> fmi3Status {
+    call(instance, Function::GetUInt16, || format!("(nValueReferences={n}, nValues={n_values})"), |s| {
+        let vr = slice(vr, n, "valueReferences[]")?;
+        slice_mut(values, n_values, "values[]")?;
+        no_such_type(s, "UInt16", vr, n_values)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetUInt32(instance: fmi3Instance, vr: *const fmi3ValueReference, n: usize, values: *mut fmi3UInt32, n_values: usize) -> fmi3Status {
+    call(instance, Function::GetUInt32, || format!("(nValueReferences={n}, nValues={n_values})"), |s| {
+        let vr = slice(vr, n, "valueReferences[]")?;
+        slice_mut(values, n_values, "values[]")?;
+        no_such_type(s, "UInt32", vr, n_values)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetInt64(instance: fmi3Instance, vr: *const fmi3ValueReference, n: usize, values: *mut fmi3Int64, n_values: usize) -> fmi3Status {
+    call(instance, Function::GetInt64, || format!("(nValueReferences={n}, nValues={n_values})"), |s| {
+        let vr = slice(vr, n, "valueReferences[]")?;
+        slice_mut(values, n_values, "values[]")?;
+        no_such_type(s, "Int64", vr, n_values)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetUInt64(instance: fmi3Instance, vr: *const fmi3ValueReference, n: usize, values: *mut fmi3UInt64, n_values: usize) -> fmi3Status {
+    call(instance, Function::GetUInt64, || format!("(nValueReferences={n}, nValues={n_values})"), |s| {
+        let vr = slice(vr, n, "valueReferences[]")?;
+        slice_mut(values, n_values, "values[]")?;
+        no_such_type(s, "UInt64", vr, n_values)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetString(instance: fmi3Instance, vr: *const fmi3ValueReference, n: usize, values: *mut fmi3String, n_values: usize) -> fmi3Status {
+    call(instance, Function::GetString, || format!("(nValueReferences={n}, nValues={n_values})"), |s| {
+        let vr = slice(vr, n, "valueReferences[]")?;
+        slice_mut(values, n_values, "values[]")?;
+        no_such_type(s, "String", vr, n_values)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetFloat32(instance: fmi3Instance, vr: *const fmi3ValueReference, n: usize, values: *const fmi3Float32, n_values: usize) -> fmi3Status {
+    call(instance, Function::SetFloat32, || format!("(nValueReferences={n}, nValues={n_values})"), |s| {
+        let vr = slice(vr, n, "valueReferences[]")?;
+        slice(values, n_values, "values[]")?;
+        no_such_type(s, "Float32", vr, n_values)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetInt8(instance: fmi3Instance, vr: *const fmi3ValueReference, n: usize, values: *const fmi3Int8, n_values: usize) -> fmi3Status {
+    call(instance, Function::SetInt8, || format!("(nValueReferences={n}, nValues={n_values})"), |s| {
+        let vr = slice(vr, n, "valueReferences[]")?;
+        slice(values, n_values, "values[]")?;
+        no_such_type(s, "Int8", vr, n_values)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetUInt8(instance: fmi3Instance, vr: *const fmi3ValueReference, n: usize, values: *const fmi3UInt8, n_values: usize) -> fmi3Status {
+    call(instance, Function::SetUInt8, || format!("(nValueReferences={n}, nValues={n_values})"), |s| {
+        let vr = slice(vr, n, "valueReferences[]")?;
+        slice(values, n_values, "values[]")?;
+        no_such_type(s, "UInt8", vr, n_values)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetInt16(instance: fmi3Instance, vr: *const fmi3ValueReference, n: usize, values: *const fmi3Int16, n_values: usize) -> fmi3Status {
+    call(instance, Function::SetInt16, || format!("(nValueReferences={n}, nValues={n_values})"), |s| {
+        let vr = slice(vr, n, "valueReferences[]")?;
+        slice(values, n_values, "values[]")?;
+        no_such_type(s, "Int16", vr, n_values)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetUInt16(instance: fmi3Instance, vr: *const fmi3ValueReference, n: usize, values: *const fmi3UInt16, n_values: usize) -> fmi3Status {
+    call(instance, Function::SetUInt16, || format!("(nValueReferences={n}, nValues={n_values})"), |s| {
+        let vr = slice(vr, n, "valueReferences[]")?;
+        slice(values, n_values, "values[]")?;
+        no_such_type(s, "UInt16", vr, n_values)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetUInt32(instance: fmi3Instance, vr: *const fmi3ValueReference, n: usize, values: *const fmi3UInt32, n_values: usize) -> fmi3Status {
+    call(instance, Function::SetUInt32, || format!("(nValueReferences={n}, nValues={n_values})"), |s| {
+        let vr = slice(vr, n, "valueReferences[]")?;
+        slice(values, n_values, "values[]")?;
+        no_such_type(s, "UInt32", vr, n_values)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetInt64(instance: fmi3Instance, vr: *const fmi3ValueReference, n: usize, values: *const fmi3Int64, n_values: usize) -> fmi3Status {
+    call(instance, Function::SetInt64, || format!("(nValueReferences={n}, nValues={n_values})"), |s| {
+        let vr = slice(vr, n, "valueReferences[]")?;
+        slice(values, n_values, "values[]")?;
+        no_such_type(s, "Int64", vr, n_values)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetUInt64(instance: fmi3Instance, vr: *const fmi3ValueReference, n: usize, values: *const fmi3UInt64, n_values: usize) -> fmi3Status {
+    call(instance, Function::SetUInt64, || format!("(nValueReferences={n}, nValues={n_values})"), |s| {
+        let vr = slice(vr, n, "valueReferences[]")?;
+        slice(values, n_values, "values[]")?;
+        no_such_type(s, "UInt64", vr, n_values)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetString(instance: fmi3Instance, vr: *const fmi3ValueReference, n: usize, values: *const fmi3String, n_values: usize) -> fmi3Status {
+    call(instance, Function::SetString, || format!("(nValueReferences={n}, nValues={n_values})"), |s| {
+        let vr = slice(vr, n, "valueReferences[]")?;
+        slice(values, n_values, "values[]")?;
+        no_such_type(s, "String", vr, n_values)
+    })
+}
+
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetBinary(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    n: usize,
+    value_sizes: *mut usize,
+    values: *mut fmi3Binary,
+    n_values: usize,
+) -> fmi3Status {
+    call(instance, Function::GetBinary, || format!("(nValueReferences={n}, nValues={n_values})"), |s| {
+        let vr = slice(vr, n, "valueReferences[]")?;
+        slice_mut(value_sizes, n_values, "valueSizes[]")?;
+        slice_mut(values, n_values, "values[]")?;
+        no_such_type(s, "Binary", vr, n_values)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetBinary(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    n: usize,
+    value_sizes: *const usize,
+    values: *const fmi3Binary,
+    n_values: usize,
+) -> fmi3Status {
+    call(instance, Function::SetBinary, || format!("(nValueReferences={n}, nValues={n_values})"), |s| {
+        let vr = slice(vr, n, "valueReferences[]")?;
+        slice(value_sizes, n_values, "valueSizes[]")?;
+        slice(values, n_values, "values[]")?;
+        no_such_type(s, "Binary", vr, n_values)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetClock(instance: fmi3Instance, vr: *const fmi3ValueReference, n: usize, values: *mut fmi3Clock) -> fmi3Status {
+    call(instance, Function::GetClock, || format!("(nValueReferences={n})"), |s| {
+        let vr = slice(vr, n, "valueReferences[]")?;
+        slice_mut(values as *mut u8, n, "values[]")?;
+        no_such_type(s, "Clock", vr, 0)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetClock(instance: fmi3Instance, vr: *const fmi3ValueReference, n: usize, values: *const fmi3Clock) -> fmi3Status {
+    call(instance, Function::SetClock, || format!("(nValueReferences={n})"), |s| {
+        let vr = slice(vr, n, "valueReferences[]")?;
+        slice(values as *const u8, n, "values[]")?;
+        no_such_type(s, "Clock", vr, 0)
+    })
+}
+
+// ---------------------------------------------------------------------------------------------
+// Variable dependencies
+
+const NO_PER_ELEMENT_DEPENDENCIES: &str =
+    "per-element dependencies are not provided (providesPerElementDependencies=\"false\"): the ModelStructure of modelDescription.xml lists them per variable";
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(instance: fmi3Instance, value_reference: fmi3ValueReference, _n_dependencies: *mut usize) -> fmi3Status {
+    call(instance, Function::GetNumberOfVariableDependencies, || format!("(valueReference={value_reference})"), |_| {
+        not_supported(NO_PER_ELEMENT_DEPENDENCIES)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetVariableDependencies(
+    instance: fmi3Instance,
+    dependent: fmi3ValueReference,
+    _element_indices_of_dependent: *mut usize,
+    _independents: *mut fmi3ValueReference,
+    _element_indices_of_independents: *mut usize,
+    _dependency_kinds: *mut fmi3DependencyKind,
+    n_dependencies: usize,
+) -> fmi3Status {
+    call(instance, Function::GetVariableDependencies, || format!("(dependent={dependent}, nDependencies={n_dependencies})"), |_| {
+        not_supported(NO_PER_ELEMENT_DEPENDENCIES)
+    })
+}
+
+// ---------------------------------------------------------------------------------------------
+// FMU state
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetFMUState(instance: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
+    call(instance, Function::GetFMUState, String::new, |s| {
+        let slot = out(state, "FMUState")?;
+        let saved = SavedState { guid: s.slave.guid(), simulation: s.slave.snapshot() };
+        put_state(slot, saved)
+    })
+}
+
+/// Hands `saved` to the host through `*slot`: a non-NULL `*slot` is a state of ours to
+/// overwrite (the standard's reuse rule), NULL gets a new one.
+unsafe fn put_state(slot: &mut fmi3FMUState, saved: SavedState) -> Outcome {
+    match (*slot as *mut SavedState).as_mut() {
+        Some(existing) if existing.guid == saved.guid => *existing = saved,
+        Some(_) => return Err(Failure::error("*FMUState holds a state of another model; pass NULL to get a new one")),
+        None => *slot = Box::into_raw(Box::new(saved)) as fmi3FMUState,
+    }
+    Ok(Status::Ok)
+}
+
+unsafe fn saved<'a>(s: &dyn Slave, state: fmi3FMUState) -> Result<&'a SavedState, Failure> {
+    let saved = (state as *const SavedState).as_ref().ok_or_else(|| Failure::error("FMUState is NULL"))?;
+    if saved.guid != s.guid() {
+        return Err(Failure::error(format!("the FMU state belongs to the model with instantiationToken {}, not this one", saved.guid)));
+    }
+    Ok(saved)
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetFMUState(instance: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
+    call(instance, Function::SetFMUState, String::new, |s| {
+        let saved = saved(&*s.slave, state)?;
+        s.slave.restore(&*saved.simulation)?;
+        // A state serialized by the FMI 2.0 interface of the same model may hold an FMI 2.0 state.
+        let restored = s.slave.state();
+        s.slave.set_state(state::from_saved(restored));
+        Ok(Status::Ok)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3FreeFMUState(instance: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
+    call(instance, Function::FreeFMUState, String::new, |s| {
+        let slot = out(state, "FMUState")?;
+        if slot.is_null() {
+            return Ok(Status::Ok);
+        }
+        saved(&*s.slave, *slot)?;
+        drop(Box::from_raw(*slot as *mut SavedState));
+        *slot = ptr::null_mut();
+        Ok(Status::Ok)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SerializedFMUStateSize(instance: fmi3Instance, state: fmi3FMUState, size: *mut usize) -> fmi3Status {
+    call(instance, Function::SerializedFMUStateSize, String::new, |s| {
+        let size = out(size, "size")?;
+        *size = s.slave.serialize(&*saved(&*s.slave, state)?.simulation)?.len();
+        Ok(Status::Ok)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SerializeFMUState(instance: fmi3Instance, state: fmi3FMUState, bytes: *mut fmi3Byte, size: usize) -> fmi3Status {
+    call(instance, Function::SerializeFMUState, || format!("(size={size})"), |s| {
+        let encoded = s.slave.serialize(&*saved(&*s.slave, state)?.simulation)?;
+        if size < encoded.len() {
+            return Err(Failure::error(format!("the buffer holds {size} bytes, the state needs {} (ask fmi3SerializedFMUStateSize)", encoded.len())));
+        }
+        let out = slice_mut(bytes, encoded.len(), "serializedState[]")?;
+        out.copy_from_slice(&encoded);
+        Ok(Status::Ok)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3DeserializeFMUState(instance: fmi3Instance, bytes: *const fmi3Byte, size: usize, state: *mut fmi3FMUState) -> fmi3Status {
+    call(instance, Function::DeserializeFMUState, || format!("(size={size})"), |s| {
+        let slot = out(state, "FMUState")?;
+        let input = slice(bytes, size, "serializedState[]")?;
+        let saved = SavedState { guid: s.slave.guid(), simulation: s.slave.deserialize(input)? };
+        put_state(slot, saved)
+    })
+}
+
+// ---------------------------------------------------------------------------------------------
+// Functions these FMUs do not provide (their capability flags say so)
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
+    instance: fmi3Instance,
+    _unknowns: *const fmi3ValueReference,
+    _n_unknowns: usize,
+    _knowns: *const fmi3ValueReference,
+    _n_knowns: usize,
+    _seed: *const fmi3Float64,
+    _n_seed: usize,
+    _sensitivity: *mut fmi3Float64,
+    _n_sensitivity: usize,
+) -> fmi3Status {
+    call(instance, Function::GetDirectionalDerivative, String::new, |_| {
+        not_supported("directional derivatives are not provided (providesDirectionalDerivatives=\"false\")")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetAdjointDerivative(
+    instance: fmi3Instance,
+    _unknowns: *const fmi3ValueReference,
+    _n_unknowns: usize,
+    _knowns: *const fmi3ValueReference,
+    _n_knowns: usize,
+    _seed: *const fmi3Float64,
+    _n_seed: usize,
+    _sensitivity: *mut fmi3Float64,
+    _n_sensitivity: usize,
+) -> fmi3Status {
+    call(instance, Function::GetAdjointDerivative, String::new, |_| {
+        not_supported("adjoint derivatives are not provided (providesAdjointDerivatives=\"false\")")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EnterConfigurationMode(instance: fmi3Instance) -> fmi3Status {
+    call(instance, Function::EnterConfigurationMode, String::new, |_| {
+        not_supported("these FMUs have no structural parameters, so no Configuration Mode or Reconfiguration Mode to enter")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3ExitConfigurationMode(instance: fmi3Instance) -> fmi3Status {
+    call(instance, Function::ExitConfigurationMode, String::new, |_| allowed_nowhere(Function::ExitConfigurationMode))
+}
+
+// Clocks: none.
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetIntervalDecimal(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    n: usize,
+    _intervals: *mut fmi3Float64,
+    _qualifiers: *mut fmi3IntervalQualifier,
+) -> fmi3Status {
+    call(instance, Function::GetIntervalDecimal, || format!("(nValueReferences={n})"), |s| no_clocks(s, slice(vr, n, "valueReferences[]")?))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetIntervalFraction(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    n: usize,
+    _counters: *mut fmi3UInt64,
+    _resolutions: *mut fmi3UInt64,
+    _qualifiers: *mut fmi3IntervalQualifier,
+) -> fmi3Status {
+    call(instance, Function::GetIntervalFraction, || format!("(nValueReferences={n})"), |s| no_clocks(s, slice(vr, n, "valueReferences[]")?))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetShiftDecimal(instance: fmi3Instance, vr: *const fmi3ValueReference, n: usize, _shifts: *mut fmi3Float64) -> fmi3Status {
+    call(instance, Function::GetShiftDecimal, || format!("(nValueReferences={n})"), |s| no_clocks(s, slice(vr, n, "valueReferences[]")?))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetShiftFraction(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    n: usize,
+    _counters: *mut fmi3UInt64,
+    _resolutions: *mut fmi3UInt64,
+) -> fmi3Status {
+    call(instance, Function::GetShiftFraction, || format!("(nValueReferences={n})"), |s| no_clocks(s, slice(vr, n, "valueReferences[]")?))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetIntervalDecimal(instance: fmi3Instance, vr: *const fmi3ValueReference, n: usize, _intervals: *const fmi3Float64) -> fmi3Status {
+    call(instance, Function::SetIntervalDecimal, || format!("(nValueReferences={n})"), |s| no_clocks(s, slice(vr, n, "valueReferences[]")?))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetIntervalFraction(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    n: usize,
+    _counters: *const fmi3UInt64,
+    _resolutions: *const fmi3UInt64,
+) -> fmi3Status {
+    call(instance, Function::SetIntervalFraction, || format!("(nValueReferences={n})"), |s| no_clocks(s, slice(vr, n, "valueReferences[]")?))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetShiftDecimal(instance: fmi3Instance, vr: *const fmi3ValueReference, n: usize, _shifts: *const fmi3Float64) -> fmi3Status {
+    call(instance, Function::SetShiftDecimal, || format!("(nValueReferences={n})"), |s| no_clocks(s, slice(vr, n, "valueReferences[]")?))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetShiftFraction(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    n: usize,
+    _counters: *const fmi3UInt64,
+    _resolutions: *const fmi3UInt64,
+) -> fmi3Status {
+    call(instance, Function::SetShiftFraction, || format!("(nValueReferences={n})"), |s| no_clocks(s, slice(vr, n, "valueReferences[]")?))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(instance: fmi3Instance) -> fmi3Status {
+    call(instance, Function::EvaluateDiscreteStates, String::new, |_| allowed_nowhere(Function::EvaluateDiscreteStates))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
+    instance: fmi3Instance,
+    _discrete_states_need_update: *mut fmi3Boolean,
+    _terminate_simulation: *mut fmi3Boolean,
+    _nominals_of_continuous_states_changed: *mut fmi3Boolean,
+    _values_of_continuous_states_changed: *mut fmi3Boolean,
+    _next_event_time_defined: *mut fmi3Boolean,
+    _next_event_time: *mut fmi3Float64,
+) -> fmi3Status {
+    call(instance, Function::UpdateDiscreteStates, String::new, |_| allowed_nowhere(Function::UpdateDiscreteStates))
+}
+
+// Model Exchange: none.
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> fmi3Status {
+    call(instance, Function::EnterContinuousTimeMode, String::new, |_| allowed_nowhere(Function::EnterContinuousTimeMode))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
+    instance: fmi3Instance,
+    _no_set_fmu_state_prior_to_current_point: fmi3Boolean,
+    _enter_event_mode: *mut fmi3Boolean,
+    _terminate_simulation: *mut fmi3Boolean,
+) -> fmi3Status {
+    call(instance, Function::CompletedIntegratorStep, String::new, |_| allowed_nowhere(Function::CompletedIntegratorStep))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetTime(instance: fmi3Instance, time: fmi3Float64) -> fmi3Status {
+    call(instance, Function::SetTime, || format!("(time={time})"), |_| allowed_nowhere(Function::SetTime))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetContinuousStates(instance: fmi3Instance, _continuous_states: *const fmi3Float64, n: usize) -> fmi3Status {
+    call(instance, Function::SetContinuousStates, || format!("(nContinuousStates={n})"), |_| allowed_nowhere(Function::SetContinuousStates))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(instance: fmi3Instance, _derivatives: *mut fmi3Float64, n: usize) -> fmi3Status {
+    call(instance, Function::GetContinuousStateDerivatives, || format!("(nContinuousStates={n})"), |_| {
+        allowed_nowhere(Function::GetContinuousStateDerivatives)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetEventIndicators(instance: fmi3Instance, _event_indicators: *mut fmi3Float64, n: usize) -> fmi3Status {
+    call(instance, Function::GetEventIndicators, || format!("(nEventIndicators={n})"), |_| allowed_nowhere(Function::GetEventIndicators))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetContinuousStates(instance: fmi3Instance, _continuous_states: *mut fmi3Float64, n: usize) -> fmi3Status {
+    call(instance, Function::GetContinuousStates, || format!("(nContinuousStates={n})"), |_| allowed_nowhere(Function::GetContinuousStates))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(instance: fmi3Instance, _nominals: *mut fmi3Float64, n: usize) -> fmi3Status {
+    call(instance, Function::GetNominalsOfContinuousStates, || format!("(nContinuousStates={n})"), |_| {
+        allowed_nowhere(Function::GetNominalsOfContinuousStates)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(instance: fmi3Instance, _n_event_indicators: *mut usize) -> fmi3Status {
+    call(instance, Function::GetNumberOfEventIndicators, String::new, |_| allowed_nowhere(Function::GetNumberOfEventIndicators))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(instance: fmi3Instance, _n_continuous_states: *mut usize) -> fmi3Status {
+    call(instance, Function::GetNumberOfContinuousStates, String::new, |_| allowed_nowhere(Function::GetNumberOfContinuousStates))
+}
+
+// ---------------------------------------------------------------------------------------------
+// Co-simulation
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EnterStepMode(instance: fmi3Instance) -> fmi3Status {
+    call(instance, Function::EnterStepMode, String::new, |_| allowed_nowhere(Function::EnterStepMode))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetOutputDerivatives(
+    instance: fmi3Instance,
+    _vr: *const fmi3ValueReference,
+    n: usize,
+    _orders: *const fmi3Int32,
+    _values: *mut fmi3Float64,
+    n_values: usize,
+) -> fmi3Status {
+    call(instance, Function::GetOutputDerivatives, || format!("(nValueReferences={n}, nValues={n_values})"), |_| {
+        not_supported("output derivatives are not provided (maxOutputDerivativeOrder=\"0\")")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3DoStep(
+    instance: fmi3Instance,
+    current_communication_point: fmi3Float64,
+    communication_step_size: fmi3Float64,
+    _no_set_fmu_state_prior_to_current_point: fmi3Boolean,
+    event_handling_needed: *mut fmi3Boolean,
+    terminate_simulation: *mut fmi3Boolean,
+    early_return: *mut fmi3Boolean,
+    last_successful_time: *mut fmi3Float64,
+) -> fmi3Status {
+    let (t, h) = (current_communication_point, communication_step_size);
+    call(instance, Function::DoStep, || format!("(currentCommunicationPoint={t}, communicationStepSize={h})"), |s| {
+        let event = out(event_handling_needed, "eventHandlingNeeded")?;
+        let terminate = out(terminate_simulation, "terminateSimulation")?;
+        let early = out(early_return, "earlyReturn")?;
+        let last = out(last_successful_time, "lastSuccessfulTime")?;
+        let outcome = s.slave.do_step(t, h);
+        // No events, no request to stop, never early; the FMU's time: t + h after a step, the
+        // time it kept (t) after a refused one.
+        (*event, *terminate, *early, *last) = (false, false, false, s.slave.time());
+        outcome
+    })
+}
+
+// ---------------------------------------------------------------------------------------------
+// Scheduled Execution: none
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3ActivateModelPartition(instance: fmi3Instance, clock_reference: fmi3ValueReference, activation_time: fmi3Float64) -> fmi3Status {
+    call(instance, Function::ActivateModelPartition, || format!("(clockReference={clock_reference}, activationTime={activation_time})"), |_| {
+        allowed_nowhere(Function::ActivateModelPartition)
+    })
+}
+
+// The signatures above are those of the standard's headers, checked by the compiler.
+const _: () = {
+    let _: fmi3GetVersionTYPE = Some(fmi3GetVersion);
+    let _: fmi3SetDebugLoggingTYPE = Some(fmi3SetDebugLogging);
+    let _: fmi3InstantiateModelExchangeTYPE = Some(fmi3InstantiateModelExchange);
+    let _: fmi3InstantiateCoSimulationTYPE = Some(fmi3InstantiateCoSimulation);
+    let _: fmi3InstantiateScheduledExecutionTYPE = Some(fmi3InstantiateScheduledExecution);
+    let _: fmi3FreeInstanceTYPE = Some(fmi3FreeInstance);
+    let _: fmi3EnterInitializationModeTYPE = Some(fmi3EnterInitializationMode);
+    let _: fmi3ExitInitializationModeTYPE = Some(fmi3ExitInitializationMode);
+    let _: fmi3EnterEventModeTYPE = Some(fmi3EnterEventMode);
+    let _: fmi3TerminateTYPE = Some(fmi3Terminate);
+    let _: fmi3ResetTYPE = Some(fmi3Reset);
+    let _: fmi3GetFloat32TYPE = Some(fmi3GetFloat32);
+    let _: fmi3GetFloat64TYPE = Some(fmi3GetFloat64);
+    let _: fmi3GetInt8TYPE = Some(fmi3GetInt8);
+    let _: fmi3GetUInt8TYPE = Some(fmi3GetUInt8);
+    let _: fmi3GetInt16TYPE = Some(fmi3GetInt16);
+    let _: fmi3GetUInt16TYPE = Some(fmi3GetUInt16);
+    let _: fmi3GetInt32TYPE = Some(fmi3GetInt32);
+    let _: fmi3GetUInt32TYPE = Some(fmi3GetUInt32);
+    let _: fmi3GetInt64TYPE = Some(fmi3GetInt64);
+    let _: fmi3GetUInt64TYPE = Some(fmi3GetUInt64);
+    let _: fmi3GetBooleanTYPE = Some(fmi3GetBoolean);
+    let _: fmi3GetStringTYPE = Some(fmi3GetString);
+    let _: fmi3GetBinaryTYPE = Some(fmi3GetBinary);
+    let _: fmi3GetClockTYPE = Some(fmi3GetClock);
+    let _: fmi3SetFloat32TYPE = Some(fmi3SetFloat32);
+    let _: fmi3SetFloat64TYPE = Some(fmi3SetFloat64);
+    let _: fmi3SetInt8TYPE = Some(fmi3SetInt8);
+    let _: fmi3SetUInt8TYPE = Some(fmi3SetUInt8);
+    let _: fmi3SetInt16TYPE = Some(fmi3SetInt16);
+    let _: fmi3SetUInt16TYPE = Some(fmi3SetUInt16);
+    let _: fmi3SetInt32TYPE = Some(fmi3SetInt32);
+    let _: fmi3SetUInt32TYPE = Some(fmi3SetUInt32);
+    let _: fmi3SetInt64TYPE = Some(fmi3SetInt64);
+    let _: fmi3SetUInt64TYPE = Some(fmi3SetUInt64);
+    let _: fmi3SetBooleanTYPE = Some(fmi3SetBoolean);
+    let _: fmi3SetStringTYPE = Some(fmi3SetString);
+    let _: fmi3SetBinaryTYPE = Some(fmi3SetBinary);
+    let _: fmi3SetClockTYPE = Some(fmi3SetClock);
+    let _: fmi3GetNumberOfVariableDependenciesTYPE = Some(fmi3GetNumberOfVariableDependencies);
+    let _: fmi3GetVariableDependenciesTYPE = Some(fmi3GetVariableDependencies);
+    let _: fmi3GetFMUStateTYPE = Some(fmi3GetFMUState);
+    let _: fmi3SetFMUStateTYPE = Some(fmi3SetFMUState);
+    let _: fmi3FreeFMUStateTYPE = Some(fmi3FreeFMUState);
+    let _: fmi3SerializedFMUStateSizeTYPE = Some(fmi3SerializedFMUStateSize);
+    let _: fmi3SerializeFMUStateTYPE = Some(fmi3SerializeFMUState);
+    let _: fmi3DeserializeFMUStateTYPE = Some(fmi3DeserializeFMUState);
+    let _: fmi3GetDirectionalDerivativeTYPE = Some(fmi3GetDirectionalDerivative);
+    let _: fmi3GetAdjointDerivativeTYPE = Some(fmi3GetAdjointDerivative);
+    let _: fmi3EnterConfigurationModeTYPE = Some(fmi3EnterConfigurationMode);
+    let _: fmi3ExitConfigurationModeTYPE = Some(fmi3ExitConfigurationMode);
+    let _: fmi3GetIntervalDecimalTYPE = Some(fmi3GetIntervalDecimal);
+    let _: fmi3GetIntervalFractionTYPE = Some(fmi3GetIntervalFraction);
+    let _: fmi3GetShiftDecimalTYPE = Some(fmi3GetShiftDecimal);
+    let _: fmi3GetShiftFractionTYPE = Some(fmi3GetShiftFraction);
+    let _: fmi3SetIntervalDecimalTYPE = Some(fmi3SetIntervalDecimal);
+    let _: fmi3SetIntervalFractionTYPE = Some(fmi3SetIntervalFraction);
+    let _: fmi3SetShiftDecimalTYPE = Some(fmi3SetShiftDecimal);
+    let _: fmi3SetShiftFractionTYPE = Some(fmi3SetShiftFraction);
+    let _: fmi3EvaluateDiscreteStatesTYPE = Some(fmi3EvaluateDiscreteStates);
+    let _: fmi3UpdateDiscreteStatesTYPE = Some(fmi3UpdateDiscreteStates);
+    let _: fmi3EnterContinuousTimeModeTYPE = Some(fmi3EnterContinuousTimeMode);
+    let _: fmi3CompletedIntegratorStepTYPE = Some(fmi3CompletedIntegratorStep);
+    let _: fmi3SetTimeTYPE = Some(fmi3SetTime);
+    let _: fmi3SetContinuousStatesTYPE = Some(fmi3SetContinuousStates);
+    let _: fmi3GetContinuousStateDerivativesTYPE = Some(fmi3GetContinuousStateDerivatives);
+    let _: fmi3GetEventIndicatorsTYPE = Some(fmi3GetEventIndicators);
+    let _: fmi3GetContinuousStatesTYPE = Some(fmi3GetContinuousStates);
+    let _: fmi3GetNominalsOfContinuousStatesTYPE = Some(fmi3GetNominalsOfContinuousStates);
+    let _: fmi3GetNumberOfEventIndicatorsTYPE = Some(fmi3GetNumberOfEventIndicators);
+    let _: fmi3GetNumberOfContinuousStatesTYPE = Some(fmi3GetNumberOfContinuousStates);
+    let _: fmi3EnterStepModeTYPE = Some(fmi3EnterStepMode);
+    let _: fmi3GetOutputDerivativesTYPE = Some(fmi3GetOutputDerivatives);
+    let _: fmi3DoStepTYPE = Some(fmi3DoStep);
+    let _: fmi3ActivateModelPartitionTYPE = Some(fmi3ActivateModelPartition);
+};
+
+/// Seams for the Rust tests. Nothing here is exported from the shared library (no
+/// `#[no_mangle]`), so hosts never see it.
+#[doc(hidden)]
+pub mod testing {
+    use super::*;
+
+    /// The state-machine state of an instance.
+    ///
+    /// # Safety
+    /// `instance` is a live pointer from `fmi3InstantiateCoSimulation`.
+    pub unsafe fn state(instance: fmi3Instance) -> State {
+        (*(instance as *mut Instance)).slave.state()
+    }
+
+    /// Runs `body` inside the wrapper every exported function uses, as `function` would.
+    ///
+    /// # Safety
+    /// `instance` is NULL or a live pointer from `fmi3InstantiateCoSimulation`.
+    pub unsafe fn guarded(instance: fmi3Instance, function: Function, body: impl FnOnce() -> Status) -> fmi3Status {
+        call(instance, function, String::new, |_| Ok(body()))
+    }
+}
