@@ -10,6 +10,7 @@
 //! without it the packager says which part is missing and packs linux64 alone, and a failed win64
 //! build with the toolchain present is an error.
 
+mod fmi3;
 mod ssp;
 
 use ftc_fmu::models::closed_loop::ArmClosedLoop;
@@ -258,6 +259,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("wrote {}", write_fmu(ArmController::DESCRIPTION, &binaries, &out_dir, &presets)?.display());
     println!("wrote {}", write_fmu(ArmPlant::DESCRIPTION, &binaries, &out_dir, &[])?.display());
     println!("wrote {}", write_fmu(ArmClosedLoop::DESCRIPTION, &binaries, &out_dir, &[])?.display());
+    // The FMI 3.0 FMUs of the same models and library builds (fmi3.rs).
+    let fmu3_dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target").join("fmu3");
+    std::fs::create_dir_all(&fmu3_dir)?;
+    for (d, resources) in [(ArmController::DESCRIPTION, &presets[..]), (ArmPlant::DESCRIPTION, &[]), (ArmClosedLoop::DESCRIPTION, &[])] {
+        println!("wrote {}", fmi3::write_fmu(d, overview(d.model_identifier), &binaries, &fmu3_dir, resources)?.display());
+    }
     // The benchmarks' do-nothing FMU, kept apart from the two that users take.
     let bench_dir = out_dir.join("bench");
     std::fs::create_dir_all(&bench_dir)?;
