@@ -1,7 +1,9 @@
 //! No heap allocation inside fmi2DoStep, fmi2GetReal or fmi2SetReal, counted by a global
-//! allocator over 10 000 cycles of each FMU; and no memory growth over a million steps.
+//! allocator over 10 000 cycles of each FMU; and no memory growth over a million steps. The same
+//! for fmi3DoStep, fmi3GetFloat64 and fmi3SetFloat64 on the arrays q and tau.
 
 mod common;
+mod common3;
 use common::*;
 use ftc_fmu::fmi2::*;
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -31,6 +33,9 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
+/// The heap is measured as a whole: one test at a time.
+static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 /// Allocations made by this thread while running `f`.
 fn allocations_in(f: impl FnOnce()) -> usize {
     let before = ALLOCATIONS.load(Ordering::Relaxed);
@@ -57,6 +62,7 @@ unsafe fn cycle(controller: &Fmu, plant: &Fmu, v: &[Vec<u32>; 4], t: f64) {
 
 #[test]
 fn stepping_allocates_nothing_and_memory_does_not_grow() {
+    let _alone = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     let live_before = LIVE_BYTES.load(Ordering::Relaxed);
     let controller = Fmu::ready(Which::Controller, "alloc-controller");
     let plant = Fmu::ready(Which::Plant, "alloc-plant");
@@ -84,4 +90,40 @@ fn stepping_allocates_nothing_and_memory_does_not_grow() {
         t += 1e-3;
     }
     assert_eq!(LIVE_BYTES.load(Ordering::Relaxed), live, "the heap grew over a million steps");
+}
+
+/// One cycle of the paper's loop through the raw FMI 3.0 calls, on the arrays q and tau.
+unsafe fn cycle3(controller: &common3::Fmu, plant: &common3::Fmu, v: &[u32; 4], t: f64) {
+    use ftc_fmu::fmi3::*;
+    let (mut q, mut tau) = ([0.0; 2], [0.0; 2]);
+    let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
+    assert_eq!(fmi3GetFloat64(plant.c, &v[0], 1, q.as_mut_ptr(), 2), common3::OK);
+    assert_eq!(fmi3SetFloat64(controller.c, &v[1], 1, q.as_ptr(), 2), common3::OK);
+    assert_eq!(fmi3GetFloat64(controller.c, &v[2], 1, tau.as_mut_ptr(), 2), common3::OK);
+    assert_eq!(fmi3SetFloat64(plant.c, &v[3], 1, tau.as_ptr(), 2), common3::OK);
+    assert_eq!(fmi3DoStep(controller.c, t, 1e-3, true, &mut event, &mut terminate, &mut early, &mut last), common3::OK);
+    assert_eq!(fmi3DoStep(plant.c, t, 1e-3, true, &mut event, &mut terminate, &mut early, &mut last), common3::OK);
+}
+
+#[test]
+fn stepping_through_fmi3_arrays_allocates_nothing_and_memory_does_not_grow() {
+    use common3::Which as W;
+    let _alone = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let controller = common3::Fmu::ready(W::Controller, "alloc3-controller");
+    let plant = common3::Fmu::ready(W::Plant, "alloc3-plant");
+    let v = [W::Plant.vr("q"), W::Controller.vr("q"), W::Controller.vr("tau"), W::Plant.vr("tau")];
+    let mut t = 0.0;
+    let n = allocations_in(|| {
+        for _ in 0..10_000 {
+            unsafe { cycle3(&controller, &plant, &v, t) };
+            t += 1e-3;
+        }
+    });
+    assert_eq!(n, 0, "{n} heap allocations in 10 000 cycles of fmi3GetFloat64/fmi3SetFloat64/fmi3DoStep");
+    let live = LIVE_BYTES.load(Ordering::Relaxed);
+    for _ in 0..200_000 {
+        unsafe { cycle3(&controller, &plant, &v, t) };
+        t += 1e-3;
+    }
+    assert_eq!(LIVE_BYTES.load(Ordering::Relaxed), live, "the heap grew over 200 000 steps");
 }
