@@ -7,6 +7,11 @@ The reproduction script and the tests use this module, as a user's own script wo
 `closed_loop` runs the paper's cases on ArmPlant; `simulate` runs the same loop against any FMI 2.0
 co-simulation plant with Real outputs q[i] and Real inputs tau[i] (or names mapped onto those),
 optionally with an external reference computed in Python.
+
+Both take FMI 3.0 co-simulation FMUs too (target/fmu3, or any with the same variables): there the
+per-joint signals are arrays (q with <Dimension start="n"/>), which this module still names by
+element, q[1] … q[n], and reads and writes through fmi3GetFloat64/fmi3SetFloat64 on the array's
+value reference. An FMI 2.0 run makes exactly the calls it always made.
 """
 
 from __future__ import annotations
@@ -21,12 +26,17 @@ import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi3 import FMU3Slave
 
 ROOT = Path(__file__).resolve().parents[1]
 FMU_DIR = ROOT / "target" / "fmu"
 CONTROLLER_FMU = FMU_DIR / "ArmController.fmu"
 PLANT_FMU = FMU_DIR / "ArmPlant.fmu"
 CLOSED_LOOP_FMU = FMU_DIR / "ArmClosedLoop.fmu"
+FMU3_DIR = ROOT / "target" / "fmu3"
+CONTROLLER_FMU3 = FMU3_DIR / "ArmController.fmu"
+PLANT_FMU3 = FMU3_DIR / "ArmPlant.fmu"
+CLOSED_LOOP_FMU3 = FMU3_DIR / "ArmClosedLoop.fmu"
 
 PRESETS_DIR = ROOT / "presets"
 PRESETS = ("paper", "paper_lpf", "quiet", "balanced", "precise")
@@ -64,33 +74,128 @@ def load_preset(name_or_path: str | Path, fmu: Path = CONTROLLER_FMU) -> dict:
     return values
 
 
+def is_fmi3(description) -> bool:
+    return description.fmiVersion.startswith("3.")
+
+
+# FMI 3.0 types under the FMI 2.0 names this module checks variables by.
+_FMI2_TYPE = {"Float64": "Real", "Float32": "Real", "Int32": "Integer", "Boolean": "Boolean"}
+
+
+@dataclass(frozen=True)
+class Element:
+    """An FMI 3.0 variable, or one element of an FMI 3.0 array, under its FMI 2.0 name (q[1] is
+    element 0 of the array q): what the checks and the loop of this module need of a variable."""
+    name: str
+    type: str            # "Real", "Integer", "Boolean" (FMI 2.0's names)
+    causality: str
+    variability: str
+    valueReference: int  # the FMI 3.0 variable's (the whole array's)
+    index: int | None    # the element's position in the array; None for a scalar
+    size: int            # how many values the FMI 3.0 variable holds
+    declaredType: object = None
+
+
+def _elements(description) -> dict:
+    """The variables of an FMI 3.0 description by FMI 2.0 name: arrays of one dimension unrolled
+    into base[1] … base[n], scalars as they are; the independent variable left out."""
+    out = {}
+    for v in description.modelVariables:
+        if v.causality == "independent":
+            continue
+        kind = _FMI2_TYPE.get(v.type, v.type)
+        dims = [int(d.start) for d in v.dimensions]
+        if len(dims) > 1:
+            raise ValueError(f"{v.name}: arrays of {len(dims)} dimensions are not supported")
+        if not dims:
+            out[v.name] = Element(v.name, kind, v.causality, v.variability, v.valueReference, None, 1)
+            continue
+        for i in range(dims[0]):
+            name = f"{v.name}[{i + 1}]"
+            out[name] = Element(name, kind, v.causality, v.variability, v.valueReference, i, dims[0])
+    return out
+
+
+class Refs:
+    """FMI 3.0 value references for a list of element names: the variables to read or write
+    (each once, in order of first mention), how many values they hold, and where each named
+    element sits among those values."""
+
+    def __init__(self, elements: list):
+        self.vrs, offsets, self.n = [], {}, 0
+        for e in elements:
+            if e.valueReference not in offsets:
+                offsets[e.valueReference] = self.n
+                self.vrs.append(e.valueReference)
+                self.n += e.size
+        self.take = [offsets[e.valueReference] + (e.index or 0) for e in elements]
+        # Whole variables in order: the values need no picking.
+        self.whole = self.take == list(range(self.n))
+
+    def __len__(self):
+        return len(self.take)
+
+
 class Interface:
-    """An FMU's model description, variables by name: what can be checked before instantiating."""
+    """An FMU's model description, variables by name: what can be checked before instantiating.
+    For FMI 3.0, `variables` names array elements as FMI 2.0 does (see Element)."""
 
     def __init__(self, fmu_path: Path | str, description=None):
         self.path = Path(fmu_path)
         self.description = description or read_model_description(str(self.path))
-        self.variables = {v.name: v for v in self.description.modelVariables}
+        self.fmi3 = is_fmi3(self.description)
+        self.variables = _elements(self.description) if self.fmi3 else {v.name: v for v in self.description.modelVariables}
 
 
 class Slave:
-    """One instance of an FMU, with values set and read by variable name."""
+    """One instance of an FMU, with values set and read by variable name.
+
+    FMI 2.0 or 3.0, by the FMU's description. `vrs(names)` gives what `get_reals` and
+    `set_reals` take: the value references (FMI 2.0; get_reals and set_reals are then fmpy's
+    getReal and setReal), or a Refs of the arrays holding the named elements (FMI 3.0).
+    `logger`: fmpy's callbacks (FMI 2.0) or logMessage function (FMI 3.0)."""
 
     def __init__(self, fmu_path: Path | str, instance_name: str, logger=None, description=None):
         self.path = Path(fmu_path)
         self.description = description or read_model_description(str(self.path))
-        self.variables = {v.name: v for v in self.description.modelVariables}
+        self.fmi3 = is_fmi3(self.description)
+        self.variables = _elements(self.description) if self.fmi3 else {v.name: v for v in self.description.modelVariables}
         self._unzipped = extract(str(self.path))
-        self.fmu = FMU2Slave(guid=self.description.guid, unzipDirectory=self._unzipped,
-                             modelIdentifier=self.description.coSimulation.modelIdentifier,
-                             instanceName=instance_name)
-        self.fmu.instantiate(loggingOn=False, callbacks=logger)
+        slave = FMU3Slave if self.fmi3 else FMU2Slave
+        self.fmu = slave(guid=self.description.guid, unzipDirectory=self._unzipped,
+                         modelIdentifier=self.description.coSimulation.modelIdentifier,
+                         instanceName=instance_name)
+        if self.fmi3:
+            self.fmu.instantiate(loggingOn=False, logMessage=logger)
+            self.get_reals, self.set_reals = self._get_float64, self._set_float64
+        else:
+            self.fmu.instantiate(loggingOn=False, callbacks=logger)
+            self.get_reals, self.set_reals = self.fmu.getReal, self.fmu.setReal
+        self._times = (0.0, None)
 
     def vrs(self, names):
+        if self.fmi3:
+            return Refs([self.variables[n] for n in names])
         return [self.variables[n].valueReference for n in names]
+
+    def _get_float64(self, refs: Refs) -> list:
+        values = self.fmu.getFloat64(refs.vrs, refs.n)
+        return values if refs.whole else [values[i] for i in refs.take]
+
+    def _set_float64(self, refs: Refs, values):
+        if refs.whole:
+            self.fmu.setFloat64(refs.vrs, [float(x) for x in values])
+            return
+        # Some elements of an array: FMI 3.0 sets an array whole, so the others keep their values.
+        current = self.fmu.getFloat64(refs.vrs, refs.n)
+        for i, x in zip(refs.take, values):
+            current[i] = float(x)
+        self.fmu.setFloat64(refs.vrs, current)
 
     def set(self, values: dict):
         """Sets values by name, each through the getter of its type."""
+        if self.fmi3:
+            return self._set_fmi3(values)
         for name, value in values.items():
             v = self.variables[name]
             if v.type == "Real":
@@ -102,11 +207,45 @@ class Slave:
             else:
                 raise TypeError(f"{name}: type {v.type} is not supported")
 
+    def _set_fmi3(self, values: dict):
+        """FMI 3.0: the named elements of each variable together, one set per variable."""
+        by_variable = {}
+        for name, value in values.items():
+            e = self.variables[name]
+            by_variable.setdefault(e.valueReference, (e, {}))[1][e.index or 0] = value
+        for vr, (e, given) in by_variable.items():
+            if e.type == "Real":
+                get, put, cast = self.fmu.getFloat64, self.fmu.setFloat64, float
+            elif e.type == "Integer":
+                get, put, cast = self.fmu.getInt32, self.fmu.setInt32, int
+            elif e.type == "Boolean":
+                get, put, cast = self.fmu.getBoolean, self.fmu.setBoolean, bool
+            else:
+                raise TypeError(f"{e.name}: type {e.type} is not supported")
+            current = get([vr], e.size) if len(given) < e.size else [None] * e.size
+            for i, value in given.items():
+                current[i] = cast(value)
+            put([vr], current)
+
+    def setup(self, start_time: float = 0.0, stop_time: float | None = None):
+        """The experiment's start and stop time: fmi2SetupExperiment now, or (FMI 3.0) the
+        arguments of fmi3EnterInitializationMode later."""
+        if self.fmi3:
+            self._times = (start_time, stop_time)
+        else:
+            self.fmu.setupExperiment(startTime=start_time, stopTime=stop_time)
+
+    def enter_initialisation(self):
+        if self.fmi3:
+            self.fmu.enterInitializationMode(startTime=self._times[0], stopTime=self._times[1])
+        else:
+            self.fmu.enterInitializationMode()
+
     def initialise(self, values: dict | None = None, start_time: float = 0.0, stop_time: float | None = None):
         """Sets up the experiment, sets `values` and passes through initialisation: ready to step."""
-        self.fmu.setupExperiment(startTime=start_time, stopTime=stop_time)
+        self.setup(start_time, stop_time)
         self.set(values or {})
-        self.fmu.enterInitializationMode()
+        self.enter_initialisation()
         self.fmu.exitInitializationMode()
         return self
 
@@ -179,17 +318,20 @@ def _exchange(ctrl: Slave, plant: Slave, vr_plant_out, vr_ctrl_q, vr_ctrl_out, v
     plant_log = np.empty((steps + 1, len(vr_plant_out)))
     ctrl_log = np.empty((steps + 1, len(vr_ctrl_out)))
     pending = [[0.0] * n] * delay
+    # fmpy's getReal/setReal (FMI 2.0), or a Slave's array accessors (FMI 3.0).
+    plant_get, plant_set = _accessors(plant)
+    ctrl_get, ctrl_set = _accessors(ctrl)
     for k in range(steps + 1):
         t = start_time + k * h
-        plant_log[k] = y = plant.fmu.getReal(vr_plant_out)
-        ctrl.fmu.setReal(vr_ctrl_q, y[:n])
+        plant_log[k] = y = plant_get(vr_plant_out)
+        ctrl_set(vr_ctrl_q, y[:n])
         if reference is not None:
-            ctrl.fmu.setReal(vr_ctrl_ref, _reference_values(reference, t, n))
-        ctrl_log[k] = u = ctrl.fmu.getReal(vr_ctrl_out)
+            ctrl_set(vr_ctrl_ref, _reference_values(reference, t, n))
+        ctrl_log[k] = u = ctrl_get(vr_ctrl_out)
         if k == steps:
             break
         pending.append(u[:n])
-        plant.fmu.setReal(vr_plant_tau, pending.pop(0))
+        plant_set(vr_plant_tau, pending.pop(0))
         for s in (ctrl, plant):
             try:
                 s.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
@@ -198,6 +340,13 @@ def _exchange(ctrl: Slave, plant: Slave, vr_plant_out, vr_ctrl_q, vr_ctrl_out, v
                     e.add_note(f"{s.path.name} (instance {s.fmu.instanceName!r}) refused the step from t = {t} of {h} s")
                 raise
     return plant_log, ctrl_log
+
+
+def _accessors(slave):
+    """How the loop reads and writes a slave's Reals: a Slave's get_reals/set_reals, or for any
+    other object with an fmpy FMU 2.0 as .fmu (ftc_sweep's), that FMU's getReal/setReal."""
+    get = getattr(slave, "get_reals", None)
+    return (get, slave.set_reals) if get is not None else (slave.fmu.getReal, slave.fmu.setReal)
 
 
 def _reference_values(reference, t: float, n: int) -> list:
@@ -239,7 +388,7 @@ def _describe(slave: Slave, role: str) -> str:
 
 
 def _reals(slave: Slave, causality: str | None) -> list:
-    return [v.name for v in slave.description.modelVariables
+    return [v.name for v in slave.variables.values()
             if v.type == "Real" and (causality is None or v.causality == causality)]
 
 
@@ -301,8 +450,9 @@ def simulate(controller_fmu: Path | str, plant_fmu: Path | str, *, stop_time: fl
              controller_values: dict | None = None, plant_values: dict | None = None, joints: int | None = None,
              names: dict | None = None, reference: Callable[[float], tuple] | None = None,
              record: dict | None = None, start_time: float = 0.0, delay: int = 0) -> Run:
-    """The controller FMU against any FMI 2.0 co-simulation plant, from start_time to stop_time
-    with communication step h, in run_loop's order at every t_k: get plant q -> set controller q
+    """The controller FMU against any FMI 2.0 or 3.0 co-simulation plant (either FMU of either
+    version), from start_time to stop_time with communication step h, in run_loop's order at
+    every t_k: get plant q -> set controller q
     -> (set the reference) -> get controller tau -> set plant tau -> doStep controller, doStep plant.
     During initialisation the controller's q is set from the plant's (the observer starts there).
 
@@ -375,16 +525,16 @@ def simulate(controller_fmu: Path | str, plant_fmu: Path | str, *, stop_time: fl
         raise
     try:
         for s in (ctrl, plant):
-            s.fmu.setupExperiment(startTime=start_time, stopTime=stop_time)
+            s.setup(start_time, stop_time)
         ctrl.set(ctrl_values)
         plant.set(plant_values or {})
         for s in (ctrl, plant):
-            s.fmu.enterInitializationMode()
+            s.enter_initialisation()
         vr_plant_q, vr_ctrl_q = plant.vrs(wiring["q"]), ctrl.vrs(ctrl_q)
         # The observer starts at the measured position: x_hat1(0) = q(0).
-        ctrl.fmu.setReal(vr_ctrl_q, plant.fmu.getReal(vr_plant_q))
+        ctrl.set_reals(vr_ctrl_q, plant.get_reals(vr_plant_q))
         if reference is not None:
-            ctrl.fmu.setReal(ctrl.vrs(ctrl_ref), ref_start)
+            ctrl.set_reals(ctrl.vrs(ctrl_ref), ref_start)
         for s in (ctrl, plant):
             s.fmu.exitInitializationMode()
 
