@@ -1,6 +1,8 @@
 """The win64 binaries (binaries/win64/<modelIdentifier>.dll, cross-built with MinGW by `package`):
 their export table, and the models run for real under wine through fmpy's remoting, against the
-linux64 binaries of the same FMU.
+linux64 binaries of the same FMU; and the FMI 3.0 entry points of the same DLL (the FMUs of
+target/fmu3 ship it as binaries/x86_64-windows) under wine through a small MinGW-built host,
+tests/python/wine/fmi3_host.c, against the FMI 3.0 run on x86_64-linux.
 
 fmpy 0.3.32 runs a win64 FMU on Linux with `simulate_fmu(..., remote_platform='win64')`: its Linux
 client starts its win64 server_tcp.exe under `wine64`, which loads the DLL and answers on port
@@ -33,6 +35,7 @@ import numpy as np
 import pytest
 from fmpy import read_model_description, simulate_fmu
 
+import ftc_master as master
 from ftc_master import CLOSED_LOOP_FMU, CONTROLLER_FMU, PLANT_FMU, ROOT
 
 FMUS = [CONTROLLER_FMU, PLANT_FMU, CLOSED_LOOP_FMU]
@@ -186,3 +189,40 @@ def test_win64_binary_under_wine_matches_linux64(run, wine, tmp_path):
     kappa = [n for n in outputs if n.endswith("kappa[1]")]
     if kappa:
         assert windows[kappa[0]][-1] > 0
+
+
+def test_fmi3_entry_points_of_the_dll_under_wine_match_x86_64_linux(wine, tmp_path):
+    """fmpy's remoting serves FMI 2.0 only: the FMI 3.0 closed loop, through the abrupt fault
+    (moved to 1 s), runs in fmi3_host.exe under wine on the x86_64-windows library of the FMI 3.0
+    FMUs and is compared with the same loop through python/ftc_master.py on x86_64-linux."""
+    with zipfile.ZipFile(master.CONTROLLER_FMU3) as z:
+        name = "binaries/x86_64-windows/ArmController.dll"
+        if name not in z.namelist():
+            unavailable(f"{master.CONTROLLER_FMU3.name} has no {name}: `package` skipped win64 and said why")
+        dll = z.extract(name, tmp_path)
+    host = tmp_path / "fmi3_host.exe"
+    subprocess.run([MINGW_GCC, "-O2", "-static", "-o", host, WINE_DIR / "fmi3_host.c"], check=True, capture_output=True)
+    c, p = master.Interface(master.CONTROLLER_FMU3), master.Interface(master.PLANT_FMU3)
+    vr = lambda i, n: str(i.variables[n].valueReference)  # noqa: E731 (an array's, by its first element)
+    steps, h = 2000, 1e-3
+    windows_path = lambda path: "Z:" + str(path).replace("/", "\\")  # noqa: E731 (wine's Z: is /)
+    args = [windows_path(dll), c.description.instantiationToken, p.description.instantiationToken, str(steps), repr(h),
+            vr(p, "q[1]"), vr(p, "tau[1]"), vr(c, "q[1]"), vr(c, "tau[1]"), vr(p, "fault"), "2", vr(p, "abrupt.Tf[1]"), "1.0"]
+    try:
+        proc = subprocess.run([shutil.which("wine64"), host, *args], capture_output=True, text=True, timeout=300)
+    finally:
+        wine()
+    assert proc.returncode == 0, f"fmi3_host.exe failed ({proc.returncode}):\n{proc.stdout[-2000:]}\n{proc.stderr[-3000:]}"
+    windows = np.array([[float.fromhex(x) for x in line.split()] for line in proc.stdout.splitlines() if line.strip()])
+    assert windows.shape == (steps + 1, 4)
+    run = master.simulate(master.CONTROLLER_FMU3, master.PLANT_FMU3, stop_time=steps * h, h=h,
+                          plant_values={"fault": 2, "abrupt.Tf[1]": 1.0, "abrupt.Tf[2]": 1.0},
+                          record={"plant": ["q[1]", "q[2]"], "controller": ["tau[1]", "tau[2]"]})
+    linux = np.column_stack([run.plant["q[1]"], run.plant["q[2]"], run.controller["tau[1]"], run.controller["tau[2]"]])
+    assert np.all(np.isfinite(windows))
+    angles, torques = np.max(np.abs(windows[:, :2] - linux[:, :2])), np.max(np.abs(windows[:, 2:] - linux[:, 2:]))
+    print(f"FMI 3.0 under wine: largest |win64 - linux64| of q {angles:.3g} rad, of tau {torques:.3g} N m")
+    assert angles <= 1e-9
+    assert torques <= 1e-9 * max(1.0, float(np.max(np.abs(linux[:, 2:]))))
+    # Not a loop standing still: the torque swings by tens of N m on the way through the fault.
+    assert np.ptp(windows[:, 2]) > 10.0
