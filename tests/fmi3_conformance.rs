@@ -12,6 +12,9 @@ use ftc_fmu::fmi3::*;
 use std::ffi::CString;
 use std::ptr;
 
+/// One call on an instance, for the tables of cases below.
+type Call = fn(fmi3Instance) -> fmi3Status;
+
 /// An instance of the plant brought into `state` (Fatal: by a panic inside a call).
 fn in_state(name: &str, state: State) -> Fmu {
     let f = Fmu::new(Which::Plant, name);
@@ -493,7 +496,7 @@ fn types_these_models_lack_are_a_no_op_without_references_and_an_error_naming_on
         assert_eq!(fmi3GetClock(f.c, ptr::null(), 0, ptr::null_mut()), OK);
         assert_eq!(fmi3GetIntervalDecimal(f.c, ptr::null(), 0, ptr::null_mut(), ptr::null_mut()), ERROR, "Initialization Mode only");
     }
-    let cases: [(fn(fmi3Instance) -> fmi3Status, &str); 7] = [
+    let cases: [(Call, &str); 7] = [
         (
             |c| unsafe { fmi3GetFloat32(c, [3u32].as_ptr(), 1, [0f32; 2].as_mut_ptr(), 2) },
             "fmi3GetFloat32: value reference 3 (q) is of type Float64, and these models have no Float32 variables (use fmi3GetFloat64/fmi3SetFloat64 for it)",
@@ -527,7 +530,7 @@ fn types_these_models_lack_are_a_no_op_without_references_and_an_error_naming_on
 
 #[test]
 fn functions_that_do_not_apply_say_why() {
-    let cases: [(&str, fn(fmi3Instance) -> fmi3Status, &str); 8] = [
+    let cases: [(&str, Call, &str); 8] = [
         ("fmi3EnterEventMode", |c| unsafe { fmi3EnterEventMode(c) }, "these FMUs have no Event Mode (hasEventMode=\"false\""),
         ("fmi3EnterConfigurationMode", |c| unsafe { fmi3EnterConfigurationMode(c) }, "no structural parameters"),
         ("fmi3GetOutputDerivatives", |c| unsafe { fmi3GetOutputDerivatives(c, [3u32].as_ptr(), 1, [1].as_ptr(), [0.0; 2].as_mut_ptr(), 2) }, "maxOutputDerivativeOrder=\"0\""),
@@ -562,7 +565,7 @@ fn null_instances_and_null_arrays_are_errors() {
         fmi3FreeInstance(ptr::null_mut());
     }
     let f = Fmu::ready(Which::Controller, "null");
-    let cases: [(fn(fmi3Instance) -> fmi3Status, &str); 7] = [
+    let cases: [(Call, &str); 7] = [
         (|c| unsafe { fmi3GetFloat64(c, ptr::null(), 1, [0.0; 2].as_mut_ptr(), 2) }, "fmi3GetFloat64: valueReferences[] is NULL but 1 elements were announced"),
         (|c| unsafe { fmi3SetFloat64(c, [1u32].as_ptr(), 1, ptr::null(), 2) }, "fmi3SetFloat64: values[] is NULL but 2 elements were announced"),
         (|c| unsafe { fmi3GetFloat64(c, [1u32].as_ptr(), 1, [0.0; 2].as_mut_ptr(), usize::MAX) }, "fmi3GetFloat64: values[]: 18446744073709551615 elements cannot be an array in memory"),
