@@ -10,6 +10,7 @@
 //! without it the packager says which part is missing and packs linux64 alone, and a failed win64
 //! build with the toolchain present is an error.
 
+mod fmi3;
 mod robot;
 mod ssp;
 
@@ -322,8 +323,10 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     }
     let out_dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target").join("fmu");
     std::fs::create_dir_all(&out_dir)?;
+    let fmu3_dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target").join("fmu3");
+    std::fs::create_dir_all(&fmu3_dir)?;
     if let Some(spec) = spec {
-        for path in robot::write(&spec, &binaries, &platforms, &out_dir)? {
+        for path in robot::write(&spec, &binaries, &platforms, &out_dir, &fmu3_dir)? {
             println!("wrote {}", path.display());
         }
         println!("platforms: {}", platforms.join("; "));
@@ -334,6 +337,10 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     println!("wrote {}", write_fmu(ArmController::DESCRIPTION, &page("ArmController"), &binaries, &out_dir, &presets)?.display());
     println!("wrote {}", write_fmu(ArmPlant::DESCRIPTION, &page("ArmPlant"), &binaries, &out_dir, &[])?.display());
     println!("wrote {}", write_fmu(ArmClosedLoop::DESCRIPTION, &page("ArmClosedLoop"), &binaries, &out_dir, &[])?.display());
+    // The FMI 3.0 FMUs of the same models and library builds (fmi3.rs).
+    for (d, resources) in [(ArmController::DESCRIPTION, &presets[..]), (ArmPlant::DESCRIPTION, &[]), (ArmClosedLoop::DESCRIPTION, &[])] {
+        println!("wrote {}", fmi3::write_fmu(d, overview(d.model_identifier), &binaries, &fmu3_dir, resources)?.display());
+    }
     // The benchmarks' do-nothing FMU, kept apart from the two that users take.
     let bench_dir = out_dir.join("bench");
     std::fs::create_dir_all(&bench_dir)?;

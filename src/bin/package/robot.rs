@@ -2,7 +2,7 @@
 //! carrying the URDF and its settings in resources/ (the instance rebuilds its interface from
 //! them) and documentation listing the chain's joints, links and limits.
 
-use super::{escape, write_fmu, Binary, Page};
+use super::{escape, fmi3, write_fmu, Binary, Page};
 use ftc_fmu::core::chain::JointKind;
 use ftc_fmu::core::num::Num;
 use ftc_fmu::models::robot::{self, RobotSpec, Role};
@@ -56,8 +56,9 @@ fn joints_section(spec: &RobotSpec) -> String {
     )
 }
 
-/// Writes both FMUs of the robot; returns their paths.
-pub fn write(spec: &RobotSpec, binaries: &[Binary], platforms: &[String], out_dir: &Path) -> Result<Vec<PathBuf>, Box<dyn std::error::Error>> {
+/// Writes both FMUs of the robot, as FMI 2.0 into `out_dir` and as FMI 3.0 into `fmu3_dir`;
+/// returns their paths.
+pub fn write(spec: &RobotSpec, binaries: &[Binary], platforms: &[String], out_dir: &Path, fmu3_dir: &Path) -> Result<Vec<PathBuf>, Box<dyn std::error::Error>> {
     let resources = vec![(robot::URDF_RESOURCE.to_string(), spec.urdf.clone().into_bytes()), (robot::SETTINGS_RESOURCE.to_string(), spec.settings().into_bytes())];
     let mut written = Vec::new();
     for role in Role::ALL {
@@ -65,6 +66,7 @@ pub fn write(spec: &RobotSpec, binaries: &[Binary], platforms: &[String], out_di
         let overview = overview(role, spec);
         let page = Page { overview: &overview, sections: joints_section(spec), platforms };
         written.push(write_fmu(interface.description, &page, binaries, out_dir, &resources)?);
+        written.push(fmi3::write_fmu(interface.description, &overview, binaries, fmu3_dir, &resources)?);
     }
     Ok(written)
 }
