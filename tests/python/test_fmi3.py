@@ -31,8 +31,14 @@ def packaged():
         pytest.fail(f"{missing} missing: run `cargo run --release --bin package` first (scripts/test.sh does)")
 
 
-def test_fmu3_holds_the_three_fmus_and_nothing_else():
-    assert sorted(p.name for p in master.FMU3_DIR.glob("*.fmu")) == sorted(f"{n}.fmu" for n in FMU3)
+def test_every_fmu_is_written_in_both_fmi_versions():
+    # The paper's three and every robot packaged (scripts/test.sh packages UR5, Panda and Prism).
+    fmu2 = sorted(p.name for p in master.CONTROLLER_FMU.parent.glob("*.fmu"))
+    assert sorted(p.name for p in master.FMU3_DIR.glob("*.fmu")) == fmu2
+    assert set(f"{n}.fmu" for n in FMU3) <= set(fmu2)
+
+
+ROBOTS = sorted(p.stem for p in master.FMU3_DIR.glob("*.fmu") if p.stem not in FMU3)
 
 
 @pytest.mark.parametrize("fmu", sorted(master.FMU3_DIR.glob("*.fmu")), ids=lambda p: p.stem)
@@ -41,25 +47,31 @@ def test_fmpy_validates_every_fmu3(fmu):
     assert read_model_description(str(fmu)).fmiVersion == "3.0"
 
 
-@pytest.mark.parametrize("model", FMU3)
+@pytest.mark.parametrize("model", list(FMU3) + ROBOTS)
 def test_the_fmi3_interface_is_the_fmi2_one_with_arrays(model):
-    md2, md3 = read_model_description(str(FMU2[model])), read_model_description(str(FMU3[model]))
+    fmu2, fmu3 = master.CONTROLLER_FMU.parent / f"{model}.fmu", master.FMU3_DIR / f"{model}.fmu"
+    md2, md3 = read_model_description(str(fmu2)), read_model_description(str(fmu3))
     assert md3.instantiationToken == md2.guid
     cs = md3.coSimulation
     assert cs.modelIdentifier == md2.coSimulation.modelIdentifier == model
     assert cs.canHandleVariableCommunicationStepSize and cs.canGetAndSetFMUstate and cs.canSerializeFMUstate
     assert not cs.hasEventMode and not cs.providesIntermediateUpdate and not cs.canReturnEarlyAfterIntermediateUpdate
     # fixedInternalStepSize: the controller's sample period where there is one.
-    expected = {"ArmController": "0.001", "ArmClosedLoop": "0.001", "ArmPlant": None}[model]
+    expected = None if model.endswith("Plant") else "0.001"
     assert (cs.fixedInternalStepSize and str(cs.fixedInternalStepSize)) == expected
     # Every FMI 2.0 scalar is an FMI 3.0 scalar or an element of an array, of the same type,
     # causality, variability, unit and start value; an array's value reference is its first
     # element's.
-    elements = master.Interface(FMU3[model]).variables
+    elements = master.Interface(fmu3).variables
     scalars = {v.name: v for v in md2.modelVariables}
     assert sorted(elements) == sorted(scalars)
     arrays = {v.name: v for v in md3.modelVariables if v.dimensions}
-    assert {"ArmController": "q", "ArmPlant": "tau", "ArmClosedLoop": "plant.q"}[model] in arrays
+    signal = {"ArmClosedLoop": "plant.q"}.get(model, "q" if model.endswith("Controller") else "tau")
+    # An array has one unit: an arm with revolute and prismatic joints keeps its per-joint scalars.
+    if len({v.unit for v in md2.modelVariables if v.name.startswith(signal + "[")}) == 1:
+        assert signal in arrays
+    else:
+        assert signal not in arrays and f"{signal}[1]" in {v.name for v in md3.modelVariables}
     for name, v2 in scalars.items():
         e = elements[name]
         assert (e.type, e.causality, e.variability) == (v2.type, v2.causality, v2.variability), name
