@@ -237,3 +237,16 @@ def test_every_fmu3_holds_both_platforms_with_the_fmi2_libraries(model):
         assert sorted(n for n in names if n.startswith("resources/")) == sorted(n for n in z2.namelist() if n.startswith("resources/"))
         doc = z3.read("documentation/index.html").decode()
         assert "FMI 3.0 co-simulation" in doc and "x86_64-linux" in doc and "<h2>Arrays</h2>" in doc
+
+
+@pytest.mark.parametrize("robot", [r for r in ROBOTS if r.endswith("Plant")])
+def test_a_robot_plant_runs_alike_in_both_versions(robot):
+    # The FMI 3.0 instance reads its arm from its resources folder, as the FMI 2.0 one does.
+    from fmpy import simulate_fmu
+    fmu2, fmu3 = master.CONTROLLER_FMU.parent / f"{robot}.fmu", master.FMU3_DIR / f"{robot}.fmu"
+    runs = [simulate_fmu(str(f), stop_time=0.2, step_size=1e-3, output_interval=1e-3, start_values={"payload.mass": 2.0}) for f in (fmu2, fmu3)]
+    a, b = runs
+    assert len(a) == len(b) > 100
+    for name in a.dtype.names:
+        if name in b.dtype.names:
+            assert (a[name] == b[name]).all(), name
