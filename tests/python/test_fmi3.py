@@ -247,6 +247,16 @@ def test_a_robot_plant_runs_alike_in_both_versions(robot):
     runs = [simulate_fmu(str(f), stop_time=0.2, step_size=1e-3, output_interval=1e-3, start_values={"payload.mass": 2.0}) for f in (fmu2, fmu3)]
     a, b = runs
     assert len(a) == len(b) > 100
-    for name in a.dtype.names:
-        if name in b.dtype.names:
+    compared = 0
+    for name in b.dtype.names:
+        if name == "time":
+            continue
+        # FMI 3.0 records an array as one column of vectors, FMI 2.0 each element as its own.
+        if b[name].ndim > 1:
+            for i in range(b[name].shape[1]):
+                assert (a[f"{name}[{i + 1}]"] == b[name][:, i]).all(), f"{name}[{i + 1}]"
+                compared += 1
+        else:
             assert (a[name] == b[name]).all(), name
+            compared += 1
+    assert compared >= 10 and abs(a["q[2]"][-1]) > 1e-4  # every output, and the arm moved
