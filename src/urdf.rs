@@ -276,6 +276,10 @@ pub fn parse(file: &str, text: &str, tip: Option<&str>) -> Result<Robot, UrdfErr
                     b"dynamics" => {
                         j.damping = p.number(&e, "damping", &here)?.unwrap_or(0.0);
                         j.friction = p.number(&e, "friction", &here)?.unwrap_or(0.0);
+                        // Negative friction would feed energy into the arm.
+                        if j.damping < 0.0 || j.friction < 0.0 {
+                            return p.fail(&here, format!("dynamics damping = {} and friction = {} must not be negative", j.damping, j.friction));
+                        }
                     }
                     _ => {}
                 }

@@ -482,5 +482,9 @@ fn resource_locations_are_read_as_file_uris() {
     assert_eq!(resource_path("file:/tmp/fmu/resources/"), Some(PathBuf::from("/tmp/fmu/resources/")));
     assert_eq!(resource_path("file://localhost/tmp/a%20b"), Some(PathBuf::from("/tmp/a b")));
     assert_eq!(resource_path("file:///C:/Temp/fmu"), Some(PathBuf::from("C:/Temp/fmu")));
+    assert_eq!(resource_path("file:///C%3A/Temp/fmu"), Some(PathBuf::from("C:/Temp/fmu")));
+    assert_eq!(resource_path("file://localhost.example/r"), None);
+    assert_eq!(resource_path("/tmp/fmu/resources"), Some(PathBuf::from("/tmp/fmu/resources")));
+    assert_eq!(resource_path("relative/resources"), None);
     assert_eq!(resource_path("http://example.com/r"), None);
 }

@@ -142,3 +142,13 @@ fn a_robots_fmu_state_round_trip_continues_bit_identically() {
     assert_eq!(g.get_real(&["q[1]", "q[2]", "q[3]", "qdot[3]"]), expected);
     free_state(&g, s);
 }
+
+#[test]
+fn a_robot_may_not_take_the_papers_fmu_names_nor_negative_friction() {
+    use ftc_fmu::models::robot::RobotSpec;
+    let urdf = include_str!("urdf/three_joint_arm.urdf");
+    let e = RobotSpec::new("three_joint_arm.urdf", urdf, Some("Arm"), None).unwrap_err();
+    assert!(e.contains("the paper's FMUs' names"), "{e}");
+    let e = RobotSpec::new("three_joint_arm.urdf", &urdf.replace(r#"damping="2.0""#, r#"damping="-2.0""#), Some("T"), None).unwrap_err();
+    assert!(e.contains("three_joint_arm.urdf") && e.contains("extension") && e.contains("must not be negative"), "{e}");
+}

@@ -118,22 +118,21 @@ pub extern "C" fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
 }
 
-/// The folder a `file:` URI names (FMI 2.0 gives the resource location as a URI: `file:///a/b`,
-/// `file:/a/b`, percent-escaped; on Windows `file:///C:/a`). None for other schemes.
-fn resource_path(uri: &str) -> Option<std::path::PathBuf> {
-    let rest = uri.strip_prefix("file:")?;
-    let rest = rest.strip_prefix("//localhost").or_else(|| rest.strip_prefix("//")).unwrap_or(rest);
-    // "/C:/dir" is the path "C:/dir".
-    let rest = match rest.as_bytes() {
-        [b'/', drive, b':', ..] if drive.is_ascii_alphabetic() => &rest[1..],
-        _ => rest,
+/// The folder a resource location names. FMI 2.0 gives it as a URI (`file:///a/b`, `file:/a/b`,
+/// `file://localhost/a/b`, percent-escaped; on Windows `file:///C:/a`, a share as
+/// `file://server/share`); some hosts pass a plain absolute path, taken as it is. The bytes are
+/// decoded as they come (a path need not be UTF-8). None for other schemes and relative paths.
+fn resource_path(location: &[u8]) -> Option<std::path::PathBuf> {
+    let Some(rest) = location.strip_prefix(b"file:") else {
+        let plain = bytes_to_path(location.to_vec())?;
+        let windows_drive = matches!(location, [drive, b':', b'\\' | b'/', ..] if drive.is_ascii_alphabetic());
+        return (plain.is_absolute() || windows_drive).then_some(plain);
     };
-    let bytes = rest.as_bytes();
-    let mut decoded = Vec::with_capacity(bytes.len());
+    let mut decoded = Vec::with_capacity(rest.len());
     let mut i = 0;
-    while i < bytes.len() {
+    while i < rest.len() {
         let hex = |b: u8| (b as char).to_digit(16);
-        match (bytes[i], bytes.get(i + 1).and_then(|&b| hex(b)), bytes.get(i + 2).and_then(|&b| hex(b))) {
+        match (rest[i], rest.get(i + 1).and_then(|&b| hex(b)), rest.get(i + 2).and_then(|&b| hex(b))) {
             (b'%', Some(hi), Some(lo)) => {
                 decoded.push((hi * 16 + lo) as u8);
                 i += 3;
@@ -144,7 +143,38 @@ fn resource_path(uri: &str) -> Option<std::path::PathBuf> {
             }
         }
     }
-    Some(std::path::PathBuf::from(String::from_utf8(decoded).ok()?))
+    let path: &[u8] = &decoded;
+    let path = match path.strip_prefix(b"//") {
+        // An authority: empty or localhost is this machine; another host is a network share.
+        Some(after) => {
+            let (host, local) = after.split_at(after.iter().position(|&b| b == b'/').unwrap_or(after.len()));
+            if host.is_empty() || host.eq_ignore_ascii_case(b"localhost") {
+                local.to_vec()
+            } else if cfg!(windows) {
+                [b"\\\\".as_slice(), host, local].concat()
+            } else {
+                return None;
+            }
+        }
+        None => path.to_vec(),
+    };
+    // "/C:/dir" is the path "C:/dir".
+    let path = match path.as_slice() {
+        [b'/', drive, b':', ..] if drive.is_ascii_alphabetic() => path[1..].to_vec(),
+        _ => path,
+    };
+    bytes_to_path(path)
+}
+
+#[cfg(unix)]
+fn bytes_to_path(bytes: Vec<u8>) -> Option<std::path::PathBuf> {
+    use std::os::unix::ffi::OsStringExt;
+    Some(std::path::PathBuf::from(std::ffi::OsString::from_vec(bytes)))
+}
+
+#[cfg(not(unix))]
+fn bytes_to_path(bytes: Vec<u8>) -> Option<std::path::PathBuf> {
+    String::from_utf8(bytes).ok().map(std::path::PathBuf::from)
 }
 
 #[no_mangle]
@@ -179,7 +209,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             return refuse("the GUID is NULL".into());
         }
         let guid = CStr::from_ptr(fmu_guid).to_string_lossy();
-        let resources = (!fmu_resource_location.is_null()).then(|| CStr::from_ptr(fmu_resource_location).to_string_lossy()).and_then(|uri| resource_path(&uri));
+        let resources = (!fmu_resource_location.is_null()).then(|| CStr::from_ptr(fmu_resource_location).to_bytes()).and_then(resource_path);
         match registry::instantiate(&guid, resources.as_deref(), logger.clone(), &FMI2) {
             Ok(component) => Some(Box::into_raw(Box::new(component)) as fmi2Component),
             Err(why) => refuse(why),
@@ -557,7 +587,7 @@ pub mod testing {
 
     /// The folder of a resource-location URI, as fmi2Instantiate reads it.
     pub fn resource_path(uri: &str) -> Option<std::path::PathBuf> {
-        super::resource_path(uri)
+        super::resource_path(uri.as_bytes())
     }
 
     /// The state-machine state of an instance.

@@ -303,12 +303,15 @@ impl<M: Model> Instance<M> {
         sim.model.update_outputs(&mut sim.store, sim.time, &sim.exchange);
         sim.outputs_stale = false;
         if let Err(failure) = Self::outputs_finite(&sim.store) {
-            // Undo in reverse, so that a reference listed twice gets its first old value back.
+            // Undo in reverse, so that a reference listed twice gets its first old value back;
+            // then the outputs of the old inputs again (and the model's cache of them), so that
+            // the refused call leaves nothing behind.
             for i in (0..vr.len()).rev() {
                 write(&mut sim.store, slots[i], old[i].expect("saved above"));
             }
-            sim.outputs_stale = true;
             sim.exchange = exchange_before;
+            sim.model.update_outputs(&mut sim.store, sim.time, &sim.exchange);
+            sim.outputs_stale = true;
             return Some(Err(failure));
         }
         Some(OK)

@@ -45,7 +45,8 @@ pub fn instantiate(guid: &str, resources: Option<&Path>, logger: Logger, dialect
 /// give the GUID the host loaded.
 fn robot_instance(guid: &str, resources: &Path, logger: Logger, dialect: &'static Dialect) -> Result<Component, String> {
     let spec = RobotSpec::from_resources(resources)?;
-    let Some(interface) = Role::ALL.into_iter().map(|role| robot::interface(role, &spec)).find(|i| i.description.guid == guid) else {
+    // The GUID is checked before an interface is built (and kept for the process).
+    let Some(role) = Role::ALL.into_iter().find(|&role| robot::xml(role, &spec).2 == guid) else {
         return Err(format!(
             "GUID {guid} is neither {}'s nor {}'s, as built from the URDF in {}: the model description and its resources do not belong together",
             spec.model_identifier(Role::Controller),
@@ -53,6 +54,7 @@ fn robot_instance(guid: &str, resources: &Path, logger: Logger, dialect: &'stati
             resources.display()
         ));
     };
+    let interface = robot::interface(role, &spec);
     let start = RobotStore::start(interface);
     macro_rules! joints {
         ($($n:literal)*) => {

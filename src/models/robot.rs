@@ -86,6 +86,10 @@ impl RobotSpec {
         if !valid {
             return Err(format!("the FMU name \"{name}\" must start with a letter and hold only letters, digits and _ (give one with --name)"));
         }
+        // ArmController.fmu and ArmPlant.fmu are the paper's: a robot must not overwrite them.
+        if name == "Arm" {
+            return Err(format!("the FMU name \"{name}\" would give the paper's FMUs' names ({name}Controller, {name}Plant): choose another with --name"));
+        }
         Ok(RobotSpec { name, file: file.to_string(), urdf: urdf.to_string(), tip: tip.map(str::to_string), robot })
     }
 
