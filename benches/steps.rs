@@ -68,6 +68,102 @@ fn vr(d: &ftc_fmu::models::description::ModelDescription, names: &[&str]) -> Vec
     names.iter().map(|n| d.variables.iter().find(|v| v.name == *n).unwrap().value_reference).collect()
 }
 
+/// The core step's arithmetic for the paper's arm written out by hand: scalars, no traits, no
+/// nalgebra, the parameters read at run time as the core's are. Same operations in the same
+/// order as the core (the 2×2 Cholesky factorisation and solve of `Cholesky::solve`, the bias
+/// as C(q, q̇) q̇ + G(q)), so that both give the same bits — checked before they are timed — and
+/// the ratio core / plain is the cost of the abstractions alone.
+mod plain {
+    use super::*;
+
+    #[derive(Clone, Copy)]
+    pub struct Observer {
+        pub position: [f64; 2],
+        pub velocity: [f64; 2],
+        pub unknown_input: [f64; 2],
+    }
+
+    /// √x where x > 0, as a Cholesky pivot must be.
+    fn positive_sqrt(x: f64) -> Option<f64> {
+        (x > 0.0).then(|| x.sqrt())
+    }
+
+    /// Law (eq. 16, no filter, no torque limit) and one forward-Euler step of the ESO (eq. 5):
+    /// the torque, and the observer at the next sample; `None` where M(x1) is not positive definite.
+    #[inline(never)]
+    pub fn step(c: &Controller<2, TwoLinkArm>, eso: &Observer, q: [f64; 2], t: f64, h: f64) -> Option<([f64; 2], Observer)> {
+        let TwoLinkArm { m1, m2, l1, r1, r2, i1, i2, g, .. } = c.arm;
+        let (kp, kv) = (c.tracking.kp, c.tracking.kv);
+        let (a1, a2, a3) = (c.observer.a1, c.observer.a2, c.observer.a3);
+        // The paper's reference (PaperTrajectory).
+        let (w1, w2) = (std::f64::consts::PI / 6.0, std::f64::consts::PI / 7.0);
+        let (s1, c1) = (w1 * t).sin_cos();
+        let (s2, c2) = (w2 * t + std::f64::consts::PI / 2.0).sin_cos();
+        let xd = [1.15 * c1 - 1.0, 1.1 * s2 - 1.0];
+        let vd = [-1.15 * w1 * s1, 1.1 * w2 * c2];
+        let ad = [-1.15 * w1 * w1 * c1, -1.1 * w2 * w2 * s2];
+        // The arm at x1: one sine and three cosines.
+        let (sq2, cq2) = q[1].sin_cos();
+        let m11 = m1 * r1 * r1 + m2 * (l1 * l1 + r2 * r2 + 2.0 * l1 * r2 * cq2) + i1 + i2;
+        let m12 = m2 * r2 * r2 + m2 * l1 * r2 * cq2 + i2;
+        let m22 = m2 * r2 * r2 + i2;
+        // Cholesky factor of M, lower triangle, refused where M is not positive definite.
+        let l11 = positive_sqrt(m11)?;
+        let l21 = m12 / l11;
+        let l22 = positive_sqrt(m22 - l21 * l21)?;
+        let (cq1, cq12) = (q[0].cos(), (q[0] + q[1]).cos());
+        let hc = m2 * l1 * r2 * sq2;
+        let v = eso.velocity;
+        let coriolis = [-hc * v[1] * v[0] + -hc * (v[0] + v[1]) * v[1], hc * v[0] * v[0] + 0.0 * v[1]];
+        let gravity = [m1 * g * r1 * cq1 + m2 * g * (l1 * cq1 + r2 * cq12), m2 * g * r2 * cq12];
+        let bias = [coriolis[0] + gravity[0], coriolis[1] + gravity[1]];
+        let mut tau = [0.0; 2];
+        let mut innovation = [0.0; 2];
+        let mut outer = [0.0; 2];
+        for i in 0..2 {
+            let (z1, z2) = (q[i] - xd[i], v[i] - vd[i]);
+            innovation[i] = q[i] - eso.position[i];
+            let compensation = innovation[i] * a2 + eso.unknown_input[i];
+            outer[i] = ad[i] - z2 * kv - z1 * kp - compensation;
+        }
+        tau[0] = m11 * outer[0] + m12 * outer[1] + bias[0];
+        tau[1] = m12 * outer[0] + m22 * outer[1] + bias[1];
+        // M⁻¹ (τ − bias): forward, then backward substitution.
+        let b = [tau[0] - bias[0], tau[1] - bias[1]];
+        let y0 = b[0] / l11;
+        let y1 = (b[1] - y0 * l21) / l22;
+        let x1 = y1 / l22;
+        let x0 = (y0 - (0.0 + l21 * x1)) / l11;
+        let rigid = [x0, x1];
+        let mut next = *eso;
+        for i in 0..2 {
+            let e = innovation[i];
+            next.position[i] = eso.position[i] + (e * a1 + v[i]) * h;
+            next.velocity[i] = v[i] + (rigid[i] + e * a2 + eso.unknown_input[i]) * h;
+            next.unknown_input[i] = eso.unknown_input[i] + e * a3 * h;
+        }
+        Some((tau, next))
+    }
+}
+
+/// The plain step gives the core's bits, on the benchmark's own measurements.
+fn check_plain_equals_core(core: &Controller<2, TwoLinkArm>, measurements: &Measurements) {
+    let mut eso = EsoState::start(&measurements.at(0));
+    let mut plain_eso = plain::Observer { position: eso.position.into(), velocity: [0.0; 2], unknown_input: [0.0; 2] };
+    for k in 0..8192 {
+        let (q, t) = (measurements.at(k), k as f64 * H);
+        let command = core.command(&eso, &q, &PaperTrajectory.at(t), &LowPass::start()).unwrap();
+        eso = core.observe(&eso, &q, &command, H);
+        let (tau, next) = plain::step(core, &plain_eso, q.into(), t, H).unwrap();
+        plain_eso = next;
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(command.torque.as_slice()), bits(&tau), "torque at sample {k}");
+        for (ours, theirs) in [(eso.position, plain_eso.position), (eso.velocity, plain_eso.velocity), (eso.unknown_input, plain_eso.unknown_input)] {
+            assert_eq!(bits(ours.as_slice()), bits(&theirs), "observer at sample {k}");
+        }
+    }
+}
+
 fn controller(c: &mut Criterion) {
     let mut g = c.benchmark_group("controller");
     // Parameters arrive at run time in any real use (the FMU reads them from its store); kept
@@ -84,6 +180,18 @@ fn controller(c: &mut Criterion) {
             eso = core.observe(&eso, &q, black_box(&command), H);
             t += H;
             black_box(&eso);
+        })
+    });
+    check_plain_equals_core(&core, &measurements);
+    let (mut plain_eso, mut t, mut k) = (plain::Observer { position: measurements.at(0).into(), velocity: [0.0; 2], unknown_input: [0.0; 2] }, 0.0, 0);
+    g.bench_function("plain_step", |b| {
+        b.iter(|| {
+            let q = measurements.at(k);
+            k += 1;
+            let (tau, next) = plain::step(&core, &plain_eso, q.into(), t, H).unwrap();
+            plain_eso = black_box(next);
+            t += H;
+            black_box(&tau);
         })
     });
     let callbacks = callbacks();
