@@ -22,11 +22,6 @@ impl TwoLinkArm {
     pub const PAPER: TwoLinkArm =
         TwoLinkArm { m1: 1.5, m2: 1.3, l1: 1.0, l2: 0.8, r1: 0.5, r2: 0.4, i1: 1.0, i2: 0.8, g: 9.81 };
 
-    /// h = m2 l1 r2 sin q2, the factor of every Coriolis/centripetal term.
-    fn h(&self, q: &Vector<2>) -> f64 {
-        self.m2 * self.l1 * self.r2 * q[1].sin()
-    }
-
     /// Why a parameter set is not a physical arm, if it is not.
     pub fn check(&self) -> Result<(), String> {
         let named = [
@@ -68,31 +63,68 @@ impl TwoLinkArm {
     /// The Coriolis/centripetal matrix C(q, q̇), chosen so that Ṁ − 2C is skew-symmetric:
     /// C q̇ = [−h (2 q̇1 q̇2 + q̇2²); h q̇1²] (eq. 2), in the Christoffel form.
     pub fn coriolis_matrix(&self, q: &Vector<2>, qdot: &Vector<2>) -> Matrix<2> {
-        let h = self.h(q);
+        self.coriolis_matrix_at(q[1].sin(), qdot)
+    }
+}
+
+/// The trigonometry of q that M(q), C(q, q̇) and G(q) share, evaluated once per sample.
+#[derive(Debug, Clone, Copy)]
+struct Angles {
+    sin_q2: f64,
+    cos_q2: f64,
+    cos_q1: f64,
+    cos_q12: f64,
+}
+
+impl Angles {
+    fn of(q: &Vector<2>) -> Angles {
+        let (sin_q2, cos_q2) = q[1].sin_cos();
+        Angles { sin_q2, cos_q2, cos_q1: q[0].cos(), cos_q12: (q[0] + q[1]).cos() }
+    }
+}
+
+// Each term below is written once and used by the single-quantity methods and by the shared
+// evaluation alike, so that both give the same bits (the paper's Table 2 runs are recorded to the bit).
+impl TwoLinkArm {
+    fn inertia_at(&self, cos_q2: f64) -> Matrix<2> {
+        let Self { m1, m2, l1, r1, r2, i1, i2, .. } = *self;
+        let m11 = m1 * r1 * r1 + m2 * (l1 * l1 + r2 * r2 + 2.0 * l1 * r2 * cos_q2) + i1 + i2;
+        // The paper prints m1 r2² here; m2 r2² is the physically consistent term (docs/equations.md).
+        let m12 = m2 * r2 * r2 + m2 * l1 * r2 * cos_q2 + i2;
+        let m22 = m2 * r2 * r2 + i2;
+        Matrix::<2>::new(m11, m12, m12, m22)
+    }
+
+    /// C(q, q̇) from h = m2 l1 r2 sin q2.
+    fn coriolis_matrix_at(&self, sin_q2: f64, qdot: &Vector<2>) -> Matrix<2> {
+        let h = self.m2 * self.l1 * self.r2 * sin_q2;
         Matrix::<2>::new(-h * qdot[1], -h * (qdot[0] + qdot[1]), h * qdot[0], 0.0)
+    }
+
+    fn gravity_at(&self, cos_q1: f64, cos_q12: f64) -> Vector<2> {
+        let Self { m1, m2, l1, r1, r2, g, .. } = *self;
+        Vector::<2>::new(m1 * g * r1 * cos_q1 + m2 * g * (l1 * cos_q1 + r2 * cos_q12), m2 * g * r2 * cos_q12)
     }
 }
 
 impl Manipulator<2> for TwoLinkArm {
     fn inertia(&self, q: &Vector<2>) -> Matrix<2> {
-        let Self { m1, m2, l1, r1, r2, i1, i2, .. } = *self;
-        let c2 = q[1].cos();
-        let m11 = m1 * r1 * r1 + m2 * (l1 * l1 + r2 * r2 + 2.0 * l1 * r2 * c2) + i1 + i2;
-        // The paper prints m1 r2² here; m2 r2² is the physically consistent term (docs/equations.md).
-        let m12 = m2 * r2 * r2 + m2 * l1 * r2 * c2 + i2;
-        let m22 = m2 * r2 * r2 + i2;
-        Matrix::<2>::new(m11, m12, m12, m22)
+        self.inertia_at(q[1].cos())
     }
 
     fn coriolis(&self, q: &Vector<2>, qdot: &Vector<2>) -> Vector<2> {
-        self.coriolis_matrix(q, qdot) * qdot
+        self.coriolis_matrix_at(q[1].sin(), qdot) * qdot
     }
 
     fn gravity(&self, q: &Vector<2>) -> Vector<2> {
-        let Self { m1, m2, l1, r1, r2, g, .. } = *self;
-        let c1 = q[0].cos();
-        let c12 = (q[0] + q[1]).cos();
-        Vector::<2>::new(m1 * g * r1 * c1 + m2 * g * (l1 * c1 + r2 * c12), m2 * g * r2 * c12)
+        self.gravity_at(q[0].cos(), (q[0] + q[1]).cos())
+    }
+
+    /// One sine-cosine pair of q2 and two cosines for all three terms (instead of q2's sine and
+    /// cosine apart, in M and in C).
+    fn inertia_and_bias(&self, q: &Vector<2>, qdot: &Vector<2>) -> (Matrix<2>, Vector<2>) {
+        let a = Angles::of(q);
+        (self.inertia_at(a.cos_q2), self.coriolis_matrix_at(a.sin_q2, qdot) * qdot + self.gravity_at(a.cos_q1, a.cos_q12))
     }
 }
 
@@ -140,6 +172,20 @@ mod tests {
             let h = ARM.m2 * ARM.l1 * ARM.r2 * q[1].sin();
             let expected = Vector::<2>::new(-h * (2.0 * qd[0] * qd[1] + qd[1] * qd[1]), h * qd[0] * qd[0]);
             assert!((ARM.coriolis(&q, &qd) - expected).abs().max() < 1e-12);
+        }
+    }
+
+    /// The shared evaluation is the separate ones to the bit, signed zeros and non-finite
+    /// velocities included: the controller's and the observer's numbers must not move.
+    #[test]
+    fn shared_evaluation_equals_the_separate_terms_bit_for_bit() {
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        let edges = [0.0, -0.0, 1e-300, -2.5, 7.0, 1e6, f64::INFINITY];
+        let edge_states = edges.iter().flat_map(|&a| edges.iter().map(move |&b| (Vector::<2>::new(a, -b), Vector::<2>::new(-b, a))));
+        for (q, qd) in sample_states().chain(edge_states) {
+            let (m, bias) = ARM.inertia_and_bias(&q, &qd);
+            assert_eq!(bits(m.as_slice()), bits(ARM.inertia(&q).as_slice()), "M at {q:?}");
+            assert_eq!(bits(bias.as_slice()), bits(ARM.bias(&q, &qd).as_slice()), "bias at {q:?}, {qd:?}");
         }
     }
 

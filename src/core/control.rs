@@ -119,9 +119,8 @@ impl<const N: usize, A: Manipulator<N>> Controller<N, A> {
     pub fn command(&self, eso: &EsoState<N>, x1: &Vector<N>, reference: &Reference<N>, low_pass: &LowPass<N>) -> Option<Command<N>> {
         let z1 = x1 - reference.position;
         let z2 = eso.velocity - reference.velocity;
-        let m = self.arm.inertia(x1);
+        let (m, bias) = self.arm.inertia_and_bias(x1, &eso.velocity);
         let inertia = m.cholesky()?;
-        let bias = eso.bias(&self.arm, x1);
         let v = reference.acceleration - z2 * self.tracking.kv - z1 * self.tracking.kp;
         let filtered = self.filtered_innovation(eso, x1, low_pass);
         let compensation = match self.law {
@@ -138,9 +137,10 @@ impl<const N: usize, A: Manipulator<N>> Controller<N, A> {
     /// low-pass need when `torque` is applied at x1. Equal, bit for bit, to what `command`
     /// returns for its own torque.
     pub fn applied(&self, eso: &EsoState<N>, x1: &Vector<N>, torque: &Vector<N>, low_pass: &LowPass<N>) -> Option<Command<N>> {
-        let inertia = self.arm.inertia(x1).cholesky()?;
+        let (m, bias) = self.arm.inertia_and_bias(x1, &eso.velocity);
+        let inertia = m.cholesky()?;
         let filtered = self.filtered_innovation(eso, x1, low_pass);
-        Some(Command { torque: *torque, rigid_acceleration: EsoState::rigid_acceleration(&inertia, &eso.bias(&self.arm, x1), torque), filtered })
+        Some(Command { torque: *torque, rigid_acceleration: EsoState::rigid_acceleration(&inertia, &bias, torque), filtered })
     }
 
     /// a2 (x1 − x̂1), through the low-pass when there is one: w_k.

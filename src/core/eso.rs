@@ -133,11 +133,6 @@ impl<const N: usize> EsoState<N> {
         inertia.solve(&(u - bias))
     }
 
-    /// V(x1, x̂2) x̂2 + G(x1).
-    pub fn bias<A: Manipulator<N>>(&self, arm: &A, x1: &Vector<N>) -> Vector<N> {
-        arm.bias(x1, &self.velocity)
-    }
-
     /// The right-hand side of eq. 5 for the measured position x1, given the rigid-body
     /// acceleration under the applied torque.
     pub fn derivative_with(&self, gains: &EsoGains, x1: &Vector<N>, rigid: &Vector<N>) -> EsoState<N> {
@@ -151,8 +146,8 @@ impl<const N: usize> EsoState<N> {
 
     /// The right-hand side of eq. 5 for the measured position x1 and the applied torque u.
     pub fn derivative<A: Manipulator<N>>(&self, arm: &A, gains: &EsoGains, x1: &Vector<N>, u: &Vector<N>) -> Option<EsoState<N>> {
-        let inertia = arm.inertia(x1).cholesky()?;
-        let rigid = Self::rigid_acceleration(&inertia, &self.bias(arm, x1), u);
+        let (m, bias) = arm.inertia_and_bias(x1, &self.velocity);
+        let rigid = Self::rigid_acceleration(&m.cholesky()?, &bias, u);
         Some(self.derivative_with(gains, x1, &rigid))
     }
 
@@ -169,8 +164,8 @@ impl<const N: usize> EsoState<N> {
 
     /// One forward-Euler step of size h under the applied torque u.
     pub fn euler_step<A: Manipulator<N>>(&self, arm: &A, gains: &EsoGains, x1: &Vector<N>, u: &Vector<N>, h: f64) -> Option<EsoState<N>> {
-        let inertia = arm.inertia(x1).cholesky()?;
-        let rigid = Self::rigid_acceleration(&inertia, &self.bias(arm, x1), u);
+        let (m, bias) = arm.inertia_and_bias(x1, &self.velocity);
+        let rigid = Self::rigid_acceleration(&m.cholesky()?, &bias, u);
         Some(self.euler_step_with(gains, x1, &rigid, h))
     }
 }

@@ -19,6 +19,13 @@ pub trait Manipulator<const N: usize> {
         self.coriolis(q, qdot) + self.gravity(q)
     }
 
+    /// M(q) and the bias V(q, q̇) q̇ + G(q) at once: what a control law and the observer need at
+    /// each sample (eqs. 5, 16). An arm whose terms share work (the trigonometry of q) overrides
+    /// this; the result must equal `(self.inertia(q), self.bias(q, qdot))` bit for bit.
+    fn inertia_and_bias(&self, q: &Vector<N>, qdot: &Vector<N>) -> (Matrix<N>, Vector<N>) {
+        (self.inertia(q), self.bias(q, qdot))
+    }
+
     /// M(q)⁻¹ rhs, by Cholesky factorisation (no inverse is formed). `None` when M(q) is not
     /// positive definite, which a physical parameter set never produces.
     fn solve_inertia(&self, q: &Vector<N>, rhs: &Vector<N>) -> Option<Vector<N>> {
