@@ -113,15 +113,25 @@ impl BodyInertia {
     }
 
     /// Xᵀ I X: this child body's inertia in its parent's frame. With h' = Eᵀ h:
-    /// rbi(m, h' + m r, Eᵀ Ī E − r̃ h̃' − (h' + m r)~ r̃) (Featherstone Table 2.8), the skew
-    /// products written out as ũ ṽ = v uᵀ − (u·v) 1.
+    /// rbi(m, h' + m r, Eᵀ Ī E − r̃ h̃' − (h' + m r)~ r̃) (Featherstone Table 2.8). The skew
+    /// products, by ũ ṽ = v uᵀ − (u·v) 1 and u = h' + m r / 2, are u rᵀ + r uᵀ − 2 (r·u) 1; the
+    /// result is symmetric, so only its upper triangle is computed.
+    #[inline]
     fn to_parent(&self, x: &Transform) -> BodyInertia {
         let (e, r, m) = (&x.rotation, &x.translation, self.mass);
         let h = e.tr_mul(&self.first_moment);
-        let turned = e.tr_mul(&(self.rotational * e));
-        let outer = h * r.transpose() + r * h.transpose() + r * r.transpose() * m;
-        let diagonal = 2.0 * r.dot(&h) + m * r.dot(r);
-        BodyInertia { mass: m, first_moment: h + r * m, rotational: turned - outer + Matrix3::from_diagonal_element(diagonal) }
+        let u = h + r * (0.5 * m);
+        let diagonal = 2.0 * r.dot(&u);
+        let t = self.rotational * e;
+        // (Eᵀ Ī E)_ij = E_iᵀ T_j over columns.
+        let entry = |i: usize, j: usize| e.column(i).dot(&t.column(j)) - (u[i] * r[j] + r[i] * u[j]);
+        let (a01, a02, a12) = (entry(0, 1), entry(0, 2), entry(1, 2));
+        let (a00, a11, a22) = (entry(0, 0) + diagonal, entry(1, 1) + diagonal, entry(2, 2) + diagonal);
+        BodyInertia {
+            mass: m,
+            first_moment: h + r * m,
+            rotational: Matrix3::new(a00, a01, a02, a01, a11, a12, a02, a12, a22),
+        }
     }
 
     fn add(&mut self, other: &BodyInertia) {
@@ -327,8 +337,48 @@ impl<const N: usize> Chain<N> {
     /// and a Cholesky solve. `None` when M(q) is not positive definite.
     pub fn forward_dynamics(&self, q: &Vector<N>, qdot: &Vector<N>, tau: &Vector<N>) -> Option<Vector<N>> {
         let (m, bias) = self.inertia_and_bias(q, qdot);
-        m.cholesky().map(|c| c.solve(&(tau - bias)))
+        solve_positive_definite(&m, &(tau - bias))
     }
+}
+
+/// M⁻¹ b by Cholesky, M = L Lᵀ, for a symmetric M of which the lower triangle is read: one
+/// division per pivot (its reciprocal multiplies the rest), where a generic factorisation divides
+/// at every entry. `None` unless every pivot is positive, i.e. unless M is positive definite.
+fn solve_positive_definite<const N: usize>(m: &Matrix<N>, b: &Vector<N>) -> Option<Vector<N>> {
+    let mut l = *m;
+    let mut reciprocal = [0.0; N];
+    for j in 0..N {
+        let mut pivot = l[(j, j)];
+        for k in 0..j {
+            pivot -= l[(j, k)] * l[(j, k)];
+        }
+        if !(pivot > 0.0) {
+            return None;
+        }
+        reciprocal[j] = 1.0 / pivot.sqrt();
+        for i in j + 1..N {
+            let mut below = l[(i, j)];
+            for k in 0..j {
+                below -= l[(i, k)] * l[(j, k)];
+            }
+            l[(i, j)] = below * reciprocal[j];
+        }
+    }
+    // L y = b, then Lᵀ x = y, in place.
+    let mut x = *b;
+    for i in 0..N {
+        for k in 0..i {
+            x[i] -= l[(i, k)] * x[k];
+        }
+        x[i] *= reciprocal[i];
+    }
+    for i in (0..N).rev() {
+        for k in i + 1..N {
+            x[i] -= l[(k, i)] * x[k];
+        }
+        x[i] *= reciprocal[i];
+    }
+    Some(x)
 }
 
 impl<const N: usize> Manipulator<N> for Chain<N> {
@@ -346,6 +396,10 @@ impl<const N: usize> Manipulator<N> for Chain<N> {
 
     fn bias(&self, q: &Vector<N>, qdot: &Vector<N>) -> Vector<N> {
         self.inverse_dynamics(q, qdot, &Vector::<N>::zeros())
+    }
+
+    fn solve_inertia(&self, q: &Vector<N>, rhs: &Vector<N>) -> Option<Vector<N>> {
+        solve_positive_definite(&self.inertia(q), rhs)
     }
 
     /// One evaluation of the joint transforms for both.
@@ -494,6 +548,26 @@ mod tests {
                 assert!((back - qdd).abs().max() <= 1e-8 * (1.0 + qdd.abs().max()), "q̈, seed {seed}, state {k}: {back} vs {qdd}");
             }
         }
+    }
+
+    #[test]
+    fn cholesky_solve_agrees_with_nalgebras_and_refuses_what_is_not_positive_definite() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        for _ in 0..200 {
+            let a = Matrix::<7>::from_fn(|_, _| rng.random_range(-1.0..1.0));
+            let m = a * a.transpose() + Matrix::<7>::identity() * 1e-3;
+            let b = Vector::<7>::from_fn(|_, _| rng.random_range(-10.0..10.0));
+            let (ours, theirs) = (solve_positive_definite(&m, &b).unwrap(), m.cholesky().unwrap().solve(&b));
+            assert!((ours - theirs).abs().max() <= 1e-9 * theirs.abs().max(), "{ours} vs {theirs}");
+            assert!((m * ours - b).abs().max() <= 1e-9 * b.abs().max());
+        }
+        let mut indefinite = Matrix::<3>::identity();
+        indefinite[(2, 2)] = -1e-9;
+        assert_eq!(solve_positive_definite(&indefinite, &Vector::<3>::zeros()), None);
+        assert_eq!(solve_positive_definite(&Matrix::<2>::repeat(f64::NAN), &Vector::<2>::zeros()), None);
+        // Singular: the second pivot is exactly 0.
+        assert_eq!(solve_positive_definite(&Matrix::<2>::repeat(1.0), &Vector::<2>::zeros()), None);
     }
 
     #[test]
