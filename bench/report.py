@@ -1,6 +1,13 @@
 """Writes bench/RESULTS.md from one run: criterion's medians (target/criterion), the integrator
-study (stdin of --study), the memory test's report, bench/closed_loop.py's timings and
-bench/sweep.py's sweep throughput."""
+study (stdin of --study), the memory test's report, bench/closed_loop.py's timings,
+bench/pinocchio_dynamics.py's timings and bench/sweep.py's sweep throughput.
+
+    report.py --study S --memory M --loop L --pinocchio P [--sweep W]   every section, from this run
+    report.py --update steps,dynamics --pinocchio P                     these sections; the others
+                                                                        are kept from RESULTS.md
+
+Each section says when, on what machine and by which run it was measured, so that a partial
+update never passes older numbers off as new ones."""
 
 from __future__ import annotations
 
@@ -13,6 +20,18 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 CRITERION = ROOT / "target" / "criterion"
+RESULTS = ROOT / "bench" / "RESULTS.md"
+
+# Section key -> its heading, in the order of the file.
+HEADINGS = {
+    "steps": "## Steps: the core against the FMU through its C ABI (criterion medians)",
+    "dynamics": "## Dynamics against pinocchio (criterion medians; pinocchio from Python, its call cost subtracted)",
+    "importers": "## The paper's 30 s run through importers (medians, seconds)",
+    "memory": "## Memory",
+    "study": "## The plant's default accuracy (examples/integrator_study.rs)",
+    "sweep": "## Sweeps: thousands of closed-loop runs on Dask (bench/sweep.py)",
+}
+CONTROLLER_TARGET, PLANT_TARGET, DYNAMICS_TARGET = 1.5, 1.2, 1.5
 
 
 def median_ns(group: str, name: str) -> float:
@@ -32,52 +51,89 @@ def verdict(ok: bool) -> str:
     return "met" if ok else "**missed**"
 
 
-def main():
-    p = argparse.ArgumentParser()
-    p.add_argument("--study", type=Path, required=True)
-    p.add_argument("--memory", type=Path, required=True)
-    p.add_argument("--loop", type=Path, required=True)
-    p.add_argument("--sweep", type=Path, help="bench/sweep.py's results (JSON)")
-    a = p.parse_args()
-
-    c_core, c_fmu = median_ns("controller", "core_step"), median_ns("controller", "fmu_cycle")
+def steps_section(measured: str) -> list[str]:
+    c_core, c_plain, c_fmu = (median_ns("controller", n) for n in ("core_step", "plain_step", "fmu_cycle"))
     p_core, p_fmu = median_ns("plant", "core_step"), median_ns("plant", "fmu_cycle")
     l1, l2 = median_ns("closed_loop", "core_30s_case1"), median_ns("closed_loop", "core_30s_case2")
-    loop = json.loads(a.loop.read_text().strip().splitlines()[-1])
-    memory = next(line for line in a.memory.read_text().splitlines() if line.startswith("heap per instance pair"))
-    c_ratio, p_ratio = c_fmu / c_core, p_fmu / p_core
-    fmpy_ratio = loop["fmpy_ours"] / loop["fmpy_pass_through"]
-
+    c_ratio, p_ratio, abstraction = c_fmu / c_core, p_fmu / p_core, c_core / c_plain
     lines = [
-        "# Benchmarks",
-        "",
-        f"Measured {datetime.date.today().isoformat()} on {machine()}, in one run of `bash scripts/bench.sh`.",
-        "The machines are shared and noisy: read the ratios, which compare numbers of the same run.",
-        "",
-        "## Steps: the core against the FMU through its C ABI (criterion medians)",
+        measured,
         "",
         "| what | median | ratio | target |",
         "|---|---|---|---|",
-        f"| controller core step (law + one observer step, plain Rust) | {c_core:.0f} ns | 1 | |",
-        f"| controller FMU cycle (`fmi2SetReal` q, `fmi2GetReal` tau, `fmi2DoStep`) | {c_fmu:.0f} ns | {c_ratio:.2f} | ≤ 1.5: {verdict(c_ratio <= 1.5)} |",
+        f"| controller step written out by hand: the same arithmetic on scalars, no traits (benches/steps.rs, `plain`) | {c_plain:.0f} ns | {1 / abstraction:.2f} | |",
+        f"| controller core step (law + one observer step, plain Rust) | {c_core:.0f} ns | 1 | core / plain = {abstraction:.2f} |",
+        f"| controller FMU cycle (`fmi2SetReal` q, `fmi2GetReal` tau, `fmi2DoStep`) | {c_fmu:.0f} ns | {c_ratio:.2f} | ≤ {CONTROLLER_TARGET}: {verdict(c_ratio <= CONTROLLER_TARGET)} |",
         f"| plant core step (1 ms, default accuracy) | {p_core / 1e3:.2f} µs | 1 | |",
-        f"| plant FMU cycle (`fmi2SetReal` tau, `fmi2DoStep`, `fmi2GetReal` q, q̇) | {p_fmu / 1e3:.2f} µs | {p_ratio:.2f} | ≤ 1.2: {verdict(p_ratio <= 1.2)} |",
+        f"| plant FMU cycle (`fmi2SetReal` tau, `fmi2DoStep`, `fmi2GetReal` q, q̇) | {p_fmu / 1e3:.2f} µs | {p_ratio:.2f} | ≤ {PLANT_TARGET}: {verdict(p_ratio <= PLANT_TARGET)} |",
         f"| paper's 30 s closed loop on the core, case 1 (proposed) | {l1 / 1e6:.1f} ms | | |",
         f"| paper's 30 s closed loop on the core, case 2 (proposed) | {l2 / 1e6:.1f} ms | | |",
         "",
+        "The plain step gives the core's bits (the bench checks 8192 samples before timing), so core / plain",
+        "is the cost of the abstractions alone. Both are bound by five libm calls (sine-cosine pairs of the",
+        "reference's two phases and of q2, the cosines of q1 and q1 + q2) and by the 2×2 Cholesky solve the",
+        "paper's bit-exact runs keep: two square roots and five divisions, four of them in series after the torque.",
+        "",
     ]
-    if c_ratio > 1.5:
+    if c_ratio > CONTROLLER_TARGET:
         lines += [
-            f"The controller target is missed by {c_ratio / 1.5:.2f}×. Its step is cheap (two 2×2 matrix",
-            "evaluations and a few trigonometric functions), so the fixed cost of three FMI calls shows:",
-            "each call checks the instance, the calling-sequence state and every value reference, and",
-            "fmi2SetReal computes the outputs at once (tau feeds through from q) to refuse a q whose",
-            "torque would overflow. The FMU still evaluates the model once per sample (the step reuses",
-            "the command computed for the read); what remains is that bookkeeping, a few tens of ns.",
+            f"The controller FMU target is missed by {c_ratio / CONTROLLER_TARGET:.2f}×: the FMU spends {c_fmu - c_core:.0f} ns a",
+            "cycle beyond the core step, in the FMI layer and the model's bookkeeping (src/fmi2, src/models):",
+            "each call checks the instance, the calling-sequence state and every value reference, fmi2SetReal",
+            "computes the outputs at once (tau feeds through from q) and checks them for overflow, and the",
+            "step runs the sample clock, the warnings and the state copy. The model is evaluated once per",
+            "sample (the step reuses the command computed for the read); a faster core cannot close this gap.",
             "",
         ]
+    return lines
+
+
+ALGORITHMS = {
+    "crba": ("M(q): CRBA", "crba"),
+    "rnea_bias": ("bias C(q, q̇)q̇ + G(q): RNEA", "nonLinearEffects"),
+    "forward": ("forward dynamics q̈", "aba"),
+}
+ROBOTS = {"ur5": "UR5 (6 joints)", "panda": "Panda (7 joints, to panda_link8)"}
+
+
+def dynamics_section(measured: str, pin: dict) -> list[str]:
+    overhead = ", ".join(f"{ALGORITHMS[a][1]} {ns:.0f} ns" for a, ns in pin["overhead_ns"].items())
+    lines = [
+        measured,
+        "",
+        "Ours: `Chain<N>` (src/core/chain.rs, from the URDF by src/urdf.rs), criterion medians over 1024 random",
+        "states (benches/dynamics.rs); forward dynamics is CRBA and RNEA on one set of joint transforms and",
+        f"a Cholesky solve. Pinocchio {pin['pinocchio']} (bench/pinocchio_dynamics.py): the median time per call of a",
+        "Python loop over 1024 states of the same kind, minus the same loop calling the same function on a",
+        f"model of one revolute joint, which is the loop, the binding and the conversions ({overhead}).",
+        "",
+        f"| robot | what | ours | pinocchio, net | pinocchio in Python | ours / pinocchio | target ≤ {DYNAMICS_TARGET} |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    missed = []
+    for robot, robot_name in ROBOTS.items():
+        for algorithm, (what, function) in ALGORITHMS.items():
+            key = f"{robot}_{algorithm}"
+            ours, net, raw = median_ns("dynamics", key), pin["net_ns"][key], pin["raw_ns"][key]
+            ratio = ours / net
+            if ratio > DYNAMICS_TARGET:
+                missed.append(f"{robot_name} {what}")
+            lines.append(f"| {robot_name} | {what} (`{function}`) | {ours:.0f} ns | {net:.0f} ns | {raw:.0f} ns | {ratio:.2f} | {verdict(ratio <= DYNAMICS_TARGET)} |")
     lines += [
-        "## The paper's 30 s run through importers (medians, seconds)",
+        "",
+        "The subtraction is an estimate: whatever of pinocchio's Python path grows with the model stays in its",
+        "net time, and its one-joint work is subtracted too. The ratios compare numbers of one run.",
+        "",
+    ]
+    if missed:
+        lines += [f"Missed: {'; '.join(missed)}.", ""]
+    return lines
+
+
+def importers_section(measured: str, loop: dict) -> list[str]:
+    fmpy_ratio = loop["fmpy_ours"] / loop["fmpy_pass_through"]
+    return [
+        measured,
         "",
         "| master | time | ratio |",
         "|---|---|---|",
@@ -89,19 +145,30 @@ def main():
         "The libcosim run is the fault-free proposed loop (libcosim drops Enumeration variables), and",
         "its time is libcosim's own per-step work (observers, variable transfer), not the FMUs'.",
         "",
-        "## Memory",
+    ]
+
+
+def memory_section(measured: str, memory_report: str) -> list[str]:
+    memory = next(line for line in memory_report.splitlines() if line.startswith("heap per instance pair"))
+    return [
+        measured,
         "",
         f"- {memory} (tests/allocations.rs).",
         "- No heap allocation in 10 000 cycles of fmi2GetReal/fmi2SetReal/fmi2DoStep of each FMU, and",
         "  the heap is byte-for-byte the same after a million steps: a test (tests/allocations.rs)",
         "  asserts both.",
         "",
-        "## The plant's default accuracy (examples/integrator_study.rs)",
+    ]
+
+
+def study_section(measured: str, study: str) -> list[str]:
+    return [
+        measured,
         "",
         "Case 2, proposed law, 30 s closed loop on the core; error of q against an 800-substep RK4",
         "reference; the cost is the whole loop's per step.",
         "",
-        a.study.read_text().strip(),
+        study.strip(),
         "",
         "All settings stay far below the 1e-9 rad target, so the default is the cheapest: one RK4",
         "step per millisecond (`MAX_SUBSTEP` in src/models/plant.rs); longer communication steps are",
@@ -109,11 +176,67 @@ def main():
         "1e-9 rad against scipy's DOP853 at rtol 1e-12 (tests/python/test_plant_accuracy.py).",
         "",
     ]
-    if a.sweep:
-        import sweep as sweep_bench
-        lines.append(sweep_bench.section(json.loads(a.sweep.read_text())))
-    (ROOT / "bench" / "RESULTS.md").write_text("\n".join(lines))
-    print("\n".join(lines))
+
+
+def existing_sections(text: str) -> dict[str, str]:
+    """The sections of a RESULTS.md by key, each from its heading to the next."""
+    found = {}
+    for chunk in ("\n" + text).split("\n## ")[1:]:
+        heading = "## " + chunk.split("\n", 1)[0]
+        key = next((k for k, h in HEADINGS.items() if heading.split(" (")[0] == h.split(" (")[0]), None)
+        if key:
+            found[key] = "## " + chunk.rstrip("\n") + "\n"
+    return found
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--study", type=Path)
+    p.add_argument("--memory", type=Path)
+    p.add_argument("--loop", type=Path)
+    p.add_argument("--pinocchio", type=Path, help="bench/pinocchio_dynamics.py's results (JSON)")
+    p.add_argument("--sweep", type=Path, help="bench/sweep.py's results (JSON)")
+    p.add_argument("--update", help="comma-separated sections to rewrite (" + ", ".join(HEADINGS) + "); the others are kept")
+    p.add_argument("--run", default="bash scripts/bench.sh", help="the command that measured, named in each section")
+    a = p.parse_args()
+
+    inputs = {"study": a.study, "memory": a.memory, "importers": a.loop, "dynamics": a.pinocchio, "sweep": a.sweep}
+    if a.update:
+        chosen = [s.strip() for s in a.update.split(",")]
+        unknown = [s for s in chosen if s not in HEADINGS]
+        if unknown:
+            p.error(f"unknown sections {unknown}; they are {list(HEADINGS)}")
+    else:
+        chosen = [k for k in HEADINGS if k != "sweep" or a.sweep]
+    missing = [k for k in chosen if k in inputs and inputs[k] is None]
+    if missing:
+        p.error("no input for " + ", ".join(missing) + " (--study, --memory, --loop, --pinocchio, --sweep)")
+
+    measured = f"Measured {datetime.date.today().isoformat()} on {machine()}, in one run of `{a.run}`."
+    build = {
+        "steps": lambda: steps_section(measured),
+        "dynamics": lambda: dynamics_section(measured, json.loads(a.pinocchio.read_text().strip().splitlines()[-1])),
+        "importers": lambda: importers_section(measured, json.loads(a.loop.read_text().strip().splitlines()[-1])),
+        "memory": lambda: memory_section(measured, a.memory.read_text()),
+        "study": lambda: study_section(measured, a.study.read_text()),
+    }
+    sections = existing_sections(RESULTS.read_text()) if a.update and RESULTS.exists() else {}
+    for key in chosen:
+        if key == "sweep":
+            import sweep as sweep_bench
+            sections[key] = sweep_bench.section(json.loads(a.sweep.read_text()))
+        else:
+            sections[key] = "\n".join([HEADINGS[key], ""] + build[key]())
+    lines = [
+        "# Benchmarks",
+        "",
+        "Each section says when, on what machine and by which run it was measured. The machines are",
+        "shared and noisy: read the ratios, which compare numbers of the same run.",
+        "",
+    ]
+    text = "\n".join(lines) + "\n".join(sections[k].rstrip("\n") + "\n\n" for k in HEADINGS if k in sections)
+    RESULTS.write_text(text.rstrip("\n") + "\n")
+    print(text)
 
 
 if __name__ == "__main__":

@@ -1,17 +1,54 @@
 #!/usr/bin/env bash
-# Benchmarks: criterion (core steps against FMU cycles, the 30 s loop on the core), the
-# integrator study, memory, the 30 s run through fmpy, libcosim and plain Python, and the
-# throughput of a 10 000-run sweep on Dask against cores / (the 30 s loop on the core).
-# Writes bench/RESULTS.md. Takes about eight minutes; run it on an otherwise idle machine.
+# Benchmarks: criterion (core steps against FMU cycles, the 30 s loop on the core, the chain
+# dynamics of UR5 and Panda), pinocchio on the same URDFs, the integrator study, memory, the
+# 30 s run through fmpy, libcosim and plain Python, and the throughput of a 10 000-run sweep on
+# Dask against cores / (the 30 s loop on the core). Writes bench/RESULTS.md. Takes about ten
+# minutes; run it on an otherwise idle machine.
+#
+#   bash scripts/bench.sh                   every part
+#   bash scripts/bench.sh steps dynamics    only these parts (of steps, dynamics, importers, memory,
+#                                           study, sweep); RESULTS.md keeps the other sections
 set -euo pipefail
 cd "$(dirname "$0")/.."
+sections=("$@")
+for s in "${sections[@]}"; do
+  case "$s" in steps|dynamics|importers|memory|study|sweep) ;; *) echo "bench.sh: no part \"$s\"" >&2; exit 2 ;; esac
+done
+want() { [ ${#sections[@]} -eq 0 ] || [[ " ${sections[*]} " == *" $1 "* ]]; }
 source scripts/setup.sh
-cargo run --release --bin package
-cargo bench --bench steps
 out=$(mktemp -d)
-cargo run --release --example integrator_study > "$out/study.md"
-cargo test --release --test allocations -- --nocapture > "$out/memory.txt" 2>&1
-.venv/bin/python bench/closed_loop.py 5 2>/dev/null | tail -1 > "$out/loop.json"
-# The sweep's limit is criterion's closed_loop/core_30s_case2 of the `cargo bench` above.
-.venv/bin/python bench/sweep.py --no-criterion --json "$out/sweep.json" > "$out/sweep.log" 2>&1
-.venv/bin/python bench/report.py --study "$out/study.md" --memory "$out/memory.txt" --loop "$out/loop.json" --sweep "$out/sweep.json"
+report=()
+if want importers || want sweep; then
+  cargo run --release --bin package
+fi
+if want steps; then
+  cargo bench --bench steps
+elif want sweep; then
+  # The sweep's limit is criterion's closed_loop/core_30s_case2.
+  cargo bench --bench steps -- closed_loop/core_30s_case2
+fi
+if want dynamics; then
+  cargo bench --bench dynamics
+  .venv/bin/python bench/pinocchio_dynamics.py --json "$out/pinocchio.json"
+  report+=(--pinocchio "$out/pinocchio.json")
+fi
+if want study; then
+  cargo run --release --example integrator_study > "$out/study.md"
+  report+=(--study "$out/study.md")
+fi
+if want memory; then
+  cargo test --release --test allocations -- --nocapture > "$out/memory.txt" 2>&1
+  report+=(--memory "$out/memory.txt")
+fi
+if want importers; then
+  .venv/bin/python bench/closed_loop.py 5 2>/dev/null | tail -1 > "$out/loop.json"
+  report+=(--loop "$out/loop.json")
+fi
+if want sweep; then
+  .venv/bin/python bench/sweep.py --no-criterion --json "$out/sweep.json" > "$out/sweep.log" 2>&1
+  report+=(--sweep "$out/sweep.json")
+fi
+if [ ${#sections[@]} -gt 0 ]; then
+  report+=(--update "$(IFS=,; echo "${sections[*]}")" --run "bash scripts/bench.sh ${sections[*]}")
+fi
+.venv/bin/python bench/report.py "${report[@]}"
