@@ -234,7 +234,7 @@ def main():
         "shared and noisy: read the ratios, which compare numbers of the same run.",
         "",
     ]
-    text = "\n".join(lines) + "\n".join(sections[k].rstrip("\n") + "\n\n" for k in HEADINGS if k in sections)
+    text = "\n".join(lines) + "\n" + "".join(sections[k].rstrip("\n") + "\n\n" for k in HEADINGS if k in sections)
     RESULTS.write_text(text.rstrip("\n") + "\n")
     print(text)
 
