@@ -21,7 +21,8 @@ def main():
                          cwd=ROOT, check=True, capture_output=True, text=True).stdout
     r = json.loads(out.strip().splitlines()[-1])
     print(f"UR5 controller: core {r['controller_core_ns'] / 1e3:.2f} us, FMU cycle {r['controller_fmu_ns'] / 1e3:.2f} us, "
-          f"ratio {r['controller_ratio']:.2f}")
+          f"ratio {r['controller_ratio']:.2f} (q and reference in one fmi2SetReal; in two: "
+          f"{r['controller_fmu_two_sets_ns'] / 1e3:.2f} us, ratio {r['controller_two_sets_ratio']:.2f})")
     print(f"UR5 plant:      core {r['plant_core_ns'] / 1e3:.2f} us, FMU cycle {r['plant_fmu_ns'] / 1e3:.2f} us, "
           f"ratio {r['plant_ratio']:.2f}")
     print(json.dumps(r))

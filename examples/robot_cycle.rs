@@ -110,22 +110,42 @@ fn main() {
         fmi2SetReal(c, vr_q.as_ptr(), N, q0.as_ptr());
         fmi2ExitInitializationMode(c);
     }
-    let (mut t, mut k, mut tau) = (0.0, 0usize, [0.0; N]);
-    let controller_fmu = median_ns(|| unsafe {
-        let q = measured(k);
-        let r = reference(t, &q0);
-        let mut refs = [0.0; 3 * N];
-        refs[..N].copy_from_slice(r.position.as_slice());
-        refs[N..2 * N].copy_from_slice(r.velocity.as_slice());
-        refs[2 * N..].copy_from_slice(r.acceleration.as_slice());
-        fmi2SetReal(c, vr_q.as_ptr(), N, q.as_ptr());
-        fmi2SetReal(c, vr_ref.as_ptr(), 3 * N, refs.as_ptr());
-        fmi2GetReal(c, vr_tau.as_ptr(), N, tau.as_mut_ptr());
-        assert_eq!(fmi2DoStep(c, t, H, 1), fmi2Status_fmi2OK);
-        t += H;
-        k += 1;
-        black_box(&tau);
-    });
+    // A master hands over q and the reference in one fmi2SetReal (the law is evaluated once,
+    // for the outputs the set makes current), or in two (then twice): both are measured.
+    let vr_inputs: Vec<u32> = vr_q.iter().chain(&vr_ref).copied().collect();
+    let mut cycle = |one_call: bool| {
+        let (mut t, mut k, mut tau) = (0.0, 0usize, [0.0; N]);
+        unsafe { fmi2Reset(c) };
+        unsafe {
+            fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
+            fmi2SetInteger(c, reference_vr.as_ptr(), 1, [2].as_ptr());
+            fmi2EnterInitializationMode(c);
+            fmi2SetReal(c, vr_q.as_ptr(), N, q0.as_ptr());
+            fmi2ExitInitializationMode(c);
+        }
+        median_ns(|| unsafe {
+            let q = measured(k);
+            let r = reference(t, &q0);
+            let mut inputs = [0.0; 4 * N];
+            inputs[..N].copy_from_slice(q.as_slice());
+            inputs[N..2 * N].copy_from_slice(r.position.as_slice());
+            inputs[2 * N..3 * N].copy_from_slice(r.velocity.as_slice());
+            inputs[3 * N..].copy_from_slice(r.acceleration.as_slice());
+            if one_call {
+                fmi2SetReal(c, vr_inputs.as_ptr(), 4 * N, inputs.as_ptr());
+            } else {
+                fmi2SetReal(c, vr_q.as_ptr(), N, inputs.as_ptr());
+                fmi2SetReal(c, vr_ref.as_ptr(), 3 * N, inputs[N..].as_ptr());
+            }
+            fmi2GetReal(c, vr_tau.as_ptr(), N, tau.as_mut_ptr());
+            assert_eq!(fmi2DoStep(c, t, H, 1), fmi2Status_fmi2OK);
+            t += H;
+            k += 1;
+            black_box(&tau);
+        })
+    };
+    let controller_fmu = cycle(true);
+    let controller_fmu_two_sets = cycle(false);
     unsafe { fmi2FreeInstance(c) };
 
     // Plant: the URDF's chain, no friction (the UR5's URDF gives none), no fault; a PD + gravity
@@ -171,8 +191,10 @@ fn main() {
     let _ = std::fs::remove_dir_all(&dir);
     println!(
         "{{\"robot\": \"UR5\", \"controller_core_ns\": {controller_core:.1}, \"controller_fmu_ns\": {controller_fmu:.1}, \"controller_ratio\": {:.3}, \
+         \"controller_fmu_two_sets_ns\": {controller_fmu_two_sets:.1}, \"controller_two_sets_ratio\": {:.3}, \
          \"plant_core_ns\": {plant_core:.1}, \"plant_fmu_ns\": {plant_fmu:.1}, \"plant_ratio\": {:.3}}}",
         controller_fmu / controller_core,
+        controller_fmu_two_sets / controller_core,
         plant_fmu / plant_core
     );
 }
