@@ -189,11 +189,15 @@ impl<M: Model> Instance<M> {
     /// or a parameter set whose outputs overflow), so that an OK never delivers NaN or inf.
     fn refresh_outputs(&mut self) -> Result<(), Failure> {
         let sim = &mut self.sim;
-        if sim.outputs_stale {
-            sim.model.update_outputs(&mut sim.store, sim.time, &sim.exchange);
-            sim.outputs_stale = false;
+        // Outputs marked current were checked finite where they were computed (a set, the start
+        // of initialisation, a refresh); a restored or deserialized state is marked stale.
+        if !sim.outputs_stale {
+            return Ok(());
         }
-        Self::outputs_finite(&sim.store).inspect_err(|_| sim.outputs_stale = true)
+        sim.model.update_outputs(&mut sim.store, sim.time, &sim.exchange);
+        Self::outputs_finite(&sim.store)?;
+        sim.outputs_stale = false;
+        Ok(())
     }
 
     fn get<T: Copy>(&mut self, vr: &[u32], out: &mut [T], access: Kind, read: impl Fn(&M::Store, usize) -> T) -> Outcome {
