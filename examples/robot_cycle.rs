@@ -113,7 +113,7 @@ fn main() {
     // A master hands over q and the reference in one fmi2SetReal (the law is evaluated once,
     // for the outputs the set makes current), or in two (then twice): both are measured.
     let vr_inputs: Vec<u32> = vr_q.iter().chain(&vr_ref).copied().collect();
-    let mut cycle = |one_call: bool| {
+    let cycle = |one_call: bool| {
         let (mut t, mut k, mut tau) = (0.0, 0usize, [0.0; N]);
         unsafe { fmi2Reset(c) };
         unsafe {

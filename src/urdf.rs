@@ -63,6 +63,8 @@ pub struct Robot {
     pub root: String,
     pub tip: String,
     pub joints: Vec<RobotJoint>,
+    /// The tip link's frame in the frame of the last moving link (fixed joints between them).
+    pub tip_pose: Pose,
 }
 
 impl Robot {
@@ -392,7 +394,8 @@ pub fn parse(file: &str, text: &str, tip: Option<&str>) -> Result<Robot, UrdfErr
     if robot_joints.is_empty() {
         return p.fail(format!("tip {tip}"), "is reached through no movable joint");
     }
-    Ok(Robot { name, root, tip, joints: robot_joints })
+    // What is left of the fixed joints after the last movable one places the tip link.
+    Ok(Robot { name, root, tip, joints: robot_joints, tip_pose: pending })
 }
 
 /// The mass properties of `link` together with every link hanging off it beyond the chain's

@@ -110,8 +110,8 @@ pub const CONTROLLER: &[Entry] = &[
     Entry { base: "sample_period", shape: Scalar, kind: Kind::Real, causality: Parameter, variability: Fixed, start: &[0.001], min: 1e-06, max: 1.0, unit: "s", description: "The controller's own sample period: it ticks at startTime + n*sample_period whatever the communication step; the observer takes one forward-Euler step per tick, which must stay below its stability limit", depends_on: &[], arm: Any, from_urdf: Start },
     Entry { base: "input_delay", shape: Scalar, kind: Kind::Integer, causality: Parameter, variability: Fixed, start: &[0.0], min: 0.0, max: 1.0, unit: "", description: "Samples by which the measured q lags: 0 = the q set at a communication point is q at that point (a Gauss-Seidel master), 1 = it is q one sample earlier (a Jacobi master such as libcosim's, or a computation delay), and the controller compensates", depends_on: &[], arm: Any, from_urdf: Start },
 
-    Entry { base: "payload.mass", shape: Scalar, kind: Kind::Real, causality: Parameter, variability: Fixed, start: &[0.0], min: f64::NEG_INFINITY, max: f64::INFINITY, unit: "kg", description: "Payload mass the controller's nominal model adds to the last moving link {last}", depends_on: &[], arm: Chain, from_urdf: Start },
-    Entry { base: "payload.com", shape: Elements(3), kind: Kind::Real, causality: Parameter, variability: Fixed, start: &[0.0], min: f64::NEG_INFINITY, max: f64::INFINITY, unit: "m", description: "Payload centre of mass in the nominal model, x in the frame of {last}|Payload centre of mass in the nominal model, y in the frame of {last}|Payload centre of mass in the nominal model, z in the frame of {last}", depends_on: &[], arm: Chain, from_urdf: Start },
+    Entry { base: "payload.mass", shape: Scalar, kind: Kind::Real, causality: Parameter, variability: Fixed, start: &[0.0], min: f64::NEG_INFINITY, max: f64::INFINITY, unit: "kg", description: "Payload mass the controller's nominal model carries at the tip link {tip}", depends_on: &[], arm: Chain, from_urdf: Start },
+    Entry { base: "payload.com", shape: Elements(3), kind: Kind::Real, causality: Parameter, variability: Fixed, start: &[0.0], min: f64::NEG_INFINITY, max: f64::INFINITY, unit: "m", description: "Payload centre of mass in the nominal model, x in the frame of the tip link {tip}|Payload centre of mass in the nominal model, y in the frame of the tip link {tip}|Payload centre of mass in the nominal model, z in the frame of the tip link {tip}", depends_on: &[], arm: Chain, from_urdf: Start },
     Entry { base: "gravity", shape: Elements(3), kind: Kind::Real, causality: Parameter, variability: Fixed, start: &[0.0, 0.0, -9.81], min: f64::NEG_INFINITY, max: f64::INFINITY, unit: "m/s2", description: "Acceleration of free fall in the nominal model, x in the base frame {root} (URDF convention)|Acceleration of free fall in the nominal model, y in the base frame {root} (URDF convention)|Acceleration of free fall in the nominal model, z in the base frame {root} (URDF convention)", depends_on: &[], arm: Chain, from_urdf: Start },
 ];
 
@@ -147,8 +147,8 @@ pub const PLANT: &[Entry] = &[
     Entry { base: "sensor.resolution", shape: Joints, kind: Kind::Real, causality: Parameter, variability: Fixed, start: &[0.0], min: 0.0, max: f64::INFINITY, unit: "rad", description: "Encoder resolution of joint {i}: the measured position is rounded to a multiple of it after the noise (0 = ideal)", depends_on: &[], arm: Any, from_urdf: Start },
     Entry { base: "actuator.saturate", shape: Scalar, kind: Kind::Boolean, causality: Parameter, variability: Fixed, start: &[0.0], min: f64::NEG_INFINITY, max: f64::INFINITY, unit: "", description: "The actuators clip the torque input to [-actuator.tau_max, actuator.tau_max]", depends_on: &[], arm: Any, from_urdf: Start },
     Entry { base: "actuator.tau_max", shape: Joints, kind: Kind::Real, causality: Parameter, variability: Fixed, start: &[150.0], min: 0.0, max: f64::INFINITY, unit: "N.m", description: "Torque limit of the actuator of joint {i} (when actuator.saturate)", depends_on: &[], arm: Any, from_urdf: Effort },
-    Entry { base: "payload.mass", shape: Scalar, kind: Kind::Real, causality: Parameter, variability: Fixed, start: &[0.0], min: f64::NEG_INFINITY, max: f64::INFINITY, unit: "kg", description: "Payload mass the true arm carries on its last moving link {last}", depends_on: &[], arm: Chain, from_urdf: Start },
-    Entry { base: "payload.com", shape: Elements(3), kind: Kind::Real, causality: Parameter, variability: Fixed, start: &[0.0], min: f64::NEG_INFINITY, max: f64::INFINITY, unit: "m", description: "Payload centre of mass, x in the frame of {last}|Payload centre of mass, y in the frame of {last}|Payload centre of mass, z in the frame of {last}", depends_on: &[], arm: Chain, from_urdf: Start },
+    Entry { base: "payload.mass", shape: Scalar, kind: Kind::Real, causality: Parameter, variability: Fixed, start: &[0.0], min: f64::NEG_INFINITY, max: f64::INFINITY, unit: "kg", description: "Payload mass the true arm carries at the tip link {tip}", depends_on: &[], arm: Chain, from_urdf: Start },
+    Entry { base: "payload.com", shape: Elements(3), kind: Kind::Real, causality: Parameter, variability: Fixed, start: &[0.0], min: f64::NEG_INFINITY, max: f64::INFINITY, unit: "m", description: "Payload centre of mass, x in the frame of the tip link {tip}|Payload centre of mass, y in the frame of the tip link {tip}|Payload centre of mass, z in the frame of the tip link {tip}", depends_on: &[], arm: Chain, from_urdf: Start },
     Entry { base: "gravity", shape: Elements(3), kind: Kind::Real, causality: Parameter, variability: Fixed, start: &[0.0, 0.0, -9.81], min: f64::NEG_INFINITY, max: f64::INFINITY, unit: "m/s2", description: "Acceleration of free fall, x in the base frame {root} (URDF convention)|Acceleration of free fall, y in the base frame {root} (URDF convention)|Acceleration of free fall, z in the base frame {root} (URDF convention)", depends_on: &[], arm: Chain, from_urdf: Start },
     Entry { base: "friction.viscous", shape: Joints, kind: Kind::Real, causality: Parameter, variability: Fixed, start: &[0.0], min: 0.0, max: f64::INFINITY, unit: "N.m.s/rad", description: "Viscous friction coefficient of joint {i} (URDF dynamics damping)", depends_on: &[], arm: Chain, from_urdf: Damping },
     Entry { base: "friction.coulomb", shape: Joints, kind: Kind::Real, causality: Parameter, variability: Fixed, start: &[0.0], min: 0.0, max: f64::INFINITY, unit: "N.m", description: "Coulomb friction of joint {i} (URDF dynamics friction)", depends_on: &[], arm: Chain, from_urdf: Friction },
@@ -172,15 +172,15 @@ pub struct ArmFacts {
     /// Paper or Chain.
     pub arm: Arm,
     pub joints: Vec<JointFacts>,
-    /// The last moving link and the base link, which some descriptions name.
-    pub last_link: String,
+    /// The tip link and the base link, which some descriptions name.
+    pub tip: String,
     pub root: String,
 }
 
 impl ArmFacts {
     /// The paper's 2-DOF planar arm.
     pub fn paper() -> ArmFacts {
-        ArmFacts { arm: Paper, joints: vec![JointFacts::default(); 2], last_link: "link 2".into(), root: "base".into() }
+        ArmFacts { arm: Paper, joints: vec![JointFacts::default(); 2], tip: "link 2".into(), root: "base".into() }
     }
 }
 
@@ -204,7 +204,7 @@ fn nth(values: &[f64], i: usize) -> f64 {
 pub fn cross(entries: &[Entry], arm: &ArmFacts) -> Vec<Declared> {
     let mut out = Vec::new();
     let mut bases = Vec::new();
-    let place = |text: &str| text.replace("{last}", &arm.last_link).replace("{root}", &arm.root);
+    let place = |text: &str| text.replace("{tip}", &arm.tip).replace("{root}", &arm.root);
     for e in entries.iter().filter(|e| e.arm == Any || e.arm == arm.arm) {
         let variable = |name: String, start: f64, unit: &str, description: String| Declared {
             name,

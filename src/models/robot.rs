@@ -122,7 +122,7 @@ fn facts(spec: &RobotSpec) -> ArmFacts {
         .iter()
         .map(|j| JointFacts { name: Some(j.name.clone()), prismatic: j.joint.kind == JointKind::Prismatic, effort: j.effort, damping: j.damping, friction: j.friction })
         .collect();
-    ArmFacts { arm: Arm::Chain, joints, last_link: r.joints.last().map(|j| j.child_link.clone()).unwrap_or_default(), root: r.root.clone() }
+    ArmFacts { arm: Arm::Chain, joints, tip: r.tip.clone(), root: r.root.clone() }
 }
 
 /// The interface of `role` for this arm: the declaration crossed with its joints.
@@ -314,6 +314,10 @@ fn chain<const N: usize>(store: &RobotStore) -> Result<Chain<N>, String> {
     let robot = store.robot();
     let mut chain = robot.chain::<N>(gravity).ok_or_else(|| format!("the arm has {} joints, not {N}", robot.joints.len()))?;
     if mass != 0.0 {
+        // payload.com is given in the tip link's frame; the chain's last link frame is the last
+        // moving link's.
+        let tip = &robot.tip_pose;
+        let centre = tip.translation + tip.rotation * centre;
         let last = &mut chain.joints[N - 1];
         let with_payload = urdf::combine(&last.link, &MassProperties { mass, centre, inertia: Matrix3::zeros() });
         // A negative payload can remove no more than the link has: M(q) must stay positive definite.
@@ -373,3 +377,37 @@ impl<const N: usize> TrueArm<N> for UrdfArm<N> {
 
 pub type RobotController<const N: usize> = SampledController<N, UrdfArm<N>>;
 pub type RobotPlant<const N: usize> = SimulatedArm<N, UrdfArm<N>>;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::core::Manipulator;
+
+    const ARM: &str = include_str!("../../tests/urdf/three_joint_arm.urdf");
+
+    /// The chain of `spec` with a payload of `mass` at `com`, as the plant FMU builds it.
+    fn loaded(spec: &RobotSpec, mass: f64, com: [f64; 3]) -> Chain<3> {
+        let mut store = RobotStore::start(interface(Role::Plant, spec));
+        let names = Names(store.description());
+        store.real[names.slot("payload.mass").unwrap()] = mass;
+        for (slot, x) in names.joints::<3>("payload.com").unwrap().into_iter().zip(com) {
+            store.real[slot] = x;
+        }
+        chain::<3>(&store).unwrap()
+    }
+
+    #[test]
+    fn the_payload_centre_is_in_the_tip_links_frame() {
+        // The tool sits 0.25 m along x of the forearm (a fixed joint): a payload at the tool's
+        // origin is one 0.25 m out on the forearm.
+        let to_tool = RobotSpec::new("three_joint_arm.urdf", ARM, Some("T"), Some("tool")).unwrap();
+        let to_forearm = RobotSpec::new("three_joint_arm.urdf", ARM, Some("F"), None).unwrap();
+        assert_eq!(to_forearm.robot.tip, "forearm");
+        let (a, b) = (loaded(&to_tool, 1.2, [0.0, 0.0, 0.0]), loaded(&to_forearm, 1.2, [0.25, 0.0, 0.0]));
+        let unloaded = loaded(&to_forearm, 0.0, [0.0; 3]);
+        let (q, qd) = (crate::core::Vector::<3>::new(0.3, -0.7, 0.1), crate::core::Vector::<3>::new(0.5, 1.0, -0.2));
+        assert!((a.inertia(&q) - b.inertia(&q)).abs().max() < 1e-12);
+        assert!((a.bias(&q, &qd) - b.bias(&q, &qd)).abs().max() < 1e-12);
+        assert!((a.inertia(&q) - unloaded.inertia(&q)).abs().max() > 1e-2, "the payload must matter");
+    }
+}
