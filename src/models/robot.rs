@@ -50,7 +50,6 @@ impl Role {
             Role::Plant => ArmPlant::DESCRIPTION,
         }
     }
-
 }
 
 /// A robot's FMU as the packager names it: the arm, its name and where it came from.
