@@ -6,6 +6,7 @@
 
 use super::logger::Fmi2Sink;
 use super::state::{Function, State};
+use crate::fmu::c_arrays::{slice, slice_mut};
 use crate::fmu::instance::{Dialect, Failure, Outcome, Slave};
 use crate::fmu::logger::{Category, Logger};
 use crate::fmu::panics;
@@ -70,35 +71,6 @@ unsafe fn call(c: fmi2Component, function: Function, describe: impl FnOnce() -> 
             fmi2Status_fmi2Fatal
         }
     }
-}
-
-/// Why a C array of n elements at p cannot be a slice: NULL while holding elements, or a
-/// count no array in memory can have.
-fn refuse_array<T>(p: *const T, n: usize, what: &str) -> Result<(), Failure> {
-    if p.is_null() {
-        return Err(Failure::error(format!("{what} is NULL but {n} elements were announced")));
-    }
-    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        return Err(Failure::error(format!("{what}: {n} elements cannot be an array in memory")));
-    }
-    Ok(())
-}
-
-/// A slice from a C array, refusing NULL when it must hold elements.
-unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Failure> {
-    if n == 0 {
-        return Ok(&[]);
-    }
-    refuse_array(p, n, what)?;
-    Ok(std::slice::from_raw_parts(p, n))
-}
-
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Failure> {
-    if n == 0 {
-        return Ok(&mut []);
-    }
-    refuse_array(p, n, what)?;
-    Ok(std::slice::from_raw_parts_mut(p, n))
 }
 
 fn not_supported(what: &str) -> Outcome {

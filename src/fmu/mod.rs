@@ -8,6 +8,7 @@
 //! - [`serialize`], [`codec`]: the FMU state as versioned, checked bytes.
 //! - [`logger`]: the host's logger by category; [`panics`]: nothing unwinds into the host.
 
+pub mod c_arrays;
 pub mod codec;
 pub mod description;
 pub mod instance;
