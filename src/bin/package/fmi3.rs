@@ -12,9 +12,7 @@
 use super::Binary;
 use ftc_fmu::fmi3::description::{causality_name, model_description_xml, variability_name, Fmi3Variable, Layout};
 use ftc_fmu::fmu::description::{Kind, ModelDescription};
-use std::io::Write;
 use std::path::{Path, PathBuf};
-use zip::write::SimpleFileOptions;
 
 /// FMI 3.0's platform tuple for the FMI 2.0 platform folder a library was built for.
 fn platform_tuple(fmi2_platform: &str) -> Option<&'static str> {
@@ -129,30 +127,12 @@ pub fn write_fmu(
     resources: &[(String, Vec<u8>)],
 ) -> Result<PathBuf, Box<dyn std::error::Error>> {
     let path = out_dir.join(format!("{}.fmu", d.model_identifier));
-    let mut zip = zip::ZipWriter::new(std::fs::File::create(&path)?);
-    // A fixed timestamp keeps the archive reproducible.
-    let options = SimpleFileOptions::default()
-        .compression_method(zip::CompressionMethod::Deflated)
-        .last_modified_time(zip::DateTime::default());
-    zip.start_file("modelDescription.xml", options)?;
-    zip.write_all(model_description_xml(d).as_bytes())?;
-    let mut platforms = Vec::new();
+    let mut folders = Vec::new();
     for b in binaries {
         let tuple = platform_tuple(b.platform).ok_or_else(|| format!("no FMI 3.0 platform tuple for binaries/{}", b.platform))?;
-        zip.start_file(format!("binaries/{tuple}/{}.{}", d.model_identifier, b.extension), options.unix_permissions(0o755))?;
-        zip.write_all(&std::fs::read(&b.library)?)?;
-        platforms.push(tuple);
+        folders.push((tuple, b));
     }
-    zip.start_file("documentation/index.html", options)?;
-    zip.write_all(documentation(d, overview, &platforms).as_bytes())?;
-    for (name, text) in super::DOCUMENTS {
-        zip.start_file(format!("documentation/{name}"), options)?;
-        zip.write_all(text.as_bytes())?;
-    }
-    for (name, bytes) in resources {
-        zip.start_file(format!("resources/{name}"), options)?;
-        zip.write_all(bytes)?;
-    }
-    zip.finish()?;
+    let platforms: Vec<&str> = folders.iter().map(|(tuple, _)| *tuple).collect();
+    super::zip_fmu(&path, &model_description_xml(d), d.model_identifier, &folders, &documentation(d, overview, &platforms), resources)?;
     Ok(path)
 }

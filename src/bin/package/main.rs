@@ -170,19 +170,34 @@ struct Binary {
 
 fn write_fmu(d: &ModelDescription, page: &Page, binaries: &[Binary], out_dir: &Path, resources: &[(String, Vec<u8>)]) -> Result<PathBuf, Box<dyn std::error::Error>> {
     let path = out_dir.join(format!("{}.fmu", d.model_identifier));
-    let mut zip = zip::ZipWriter::new(std::fs::File::create(&path)?);
+    let folders: Vec<(&str, &Binary)> = binaries.iter().map(|b| (b.platform, b)).collect();
+    zip_fmu(&path, d.xml, d.model_identifier, &folders, &documentation(d, page), resources)?;
+    Ok(path)
+}
+
+/// Writes the FMU archive at `path`, for either FMI version: the XML, each library under
+/// binaries/<folder>/, documentation/ (index.html and the project's documents) and resources/.
+fn zip_fmu(
+    path: &Path,
+    xml: &str,
+    model_identifier: &str,
+    binaries: &[(&str, &Binary)],
+    index_html: &str,
+    resources: &[(String, Vec<u8>)],
+) -> Result<(), Box<dyn std::error::Error>> {
+    let mut zip = zip::ZipWriter::new(std::fs::File::create(path)?);
     // A fixed timestamp keeps the archive reproducible.
     let options = SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
         .last_modified_time(zip::DateTime::default());
     zip.start_file("modelDescription.xml", options)?;
-    zip.write_all(d.xml.as_bytes())?;
-    for b in binaries {
-        zip.start_file(format!("binaries/{}/{}.{}", b.platform, d.model_identifier, b.extension), options.unix_permissions(0o755))?;
+    zip.write_all(xml.as_bytes())?;
+    for (folder, b) in binaries {
+        zip.start_file(format!("binaries/{folder}/{model_identifier}.{}", b.extension), options.unix_permissions(0o755))?;
         zip.write_all(&std::fs::read(&b.library)?)?;
     }
     zip.start_file("documentation/index.html", options)?;
-    zip.write_all(documentation(d, page).as_bytes())?;
+    zip.write_all(index_html.as_bytes())?;
     for (name, text) in DOCUMENTS {
         zip.start_file(format!("documentation/{name}"), options)?;
         zip.write_all(text.as_bytes())?;
@@ -192,7 +207,7 @@ fn write_fmu(d: &ModelDescription, page: &Page, binaries: &[Binary], out_dir: &P
         zip.write_all(bytes)?;
     }
     zip.finish()?;
-    Ok(path)
+    Ok(())
 }
 
 const WIN64_TARGET: &str = "x86_64-pc-windows-gnu";
