@@ -2,10 +2,9 @@
 //! paper's 30 s closed loop on the core. `bash scripts/bench.sh` turns the medians into
 //! bench/RESULTS.md.
 
-#[path = "../tests/common/mod.rs"]
-mod common;
+#[path = "../tests/host/mod.rs"]
+mod host;
 
-use common::callbacks;
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use fmi_sys::fmi2::*;
 use ftc_fmu::core::arm2::TwoLinkArm;
@@ -21,6 +20,7 @@ use ftc_fmu::fmi2::*;
 use ftc_fmu::fmu::model::FixedModel;
 use ftc_fmu::models::controller::ArmController;
 use ftc_fmu::models::plant::{ArmPlant, MAX_SUBSTEP};
+use host::fmi2::callbacks;
 use std::ffi::CString;
 use std::path::PathBuf;
 

@@ -4,8 +4,8 @@
 //! `cargo run --release --example robot_cycle -- ur5_robot.urdf [TIP]` prints one JSON line:
 //! the median ns per controller / plant core step and FMU cycle, and their ratios.
 
-#[path = "../tests/common/mod.rs"]
-mod common;
+#[path = "../tests/host/mod.rs"]
+mod host;
 
 use fmi_sys::fmi2::*;
 use ftc_fmu::core::chain::Chain;
@@ -83,7 +83,7 @@ fn main() {
     std::fs::write(dir.join(robot::URDF_RESOURCE), &spec.urdf).unwrap();
     std::fs::write(dir.join(robot::SETTINGS_RESOURCE), spec.settings()).unwrap();
     let uri = format!("file://{}", dir.display());
-    let callbacks = common::callbacks();
+    let callbacks = host::fmi2::callbacks();
 
     // Controller: the paper's gains (the FMU's defaults), proposed law, on the URDF's chain.
     let core = black_box(Controller {

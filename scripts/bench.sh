@@ -43,7 +43,7 @@ if want study; then
   report+=(--study "$out/study.md")
 fi
 if want memory; then
-  cargo test --release --test allocations -- --nocapture > "$out/memory.txt" 2>&1
+  cargo test --release --test abi -- --nocapture abi::allocations:: > "$out/memory.txt" 2>&1
   report+=(--memory "$out/memory.txt")
 fi
 if want importers; then

@@ -2,13 +2,10 @@
 //! overwrite another URDF's FMUs of the same name, and (slow tier) `cargo install --path .` of it,
 //! run from an empty folder with no cargo on the PATH and no source tree to build from.
 
-mod common;
+mod host;
 
-use common::*;
-use fmi_sys::fmi2::*;
-use ftc_fmu::fmi2::*;
+use host::{models::Model, Pair, OK};
 use sha2::{Digest, Sha256};
-use std::ffi::CString;
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -147,27 +144,14 @@ fn entries(fmu: &Path) -> Vec<String> {
     zip.file_names().map(str::to_string).collect()
 }
 
-/// Instantiates the FMI 2.0 FMU `fmu` through the library, with its own modelDescription's GUID
-/// and its resources unpacked into `dir`, and takes a step.
+/// Instantiates the FMU `fmu` through the library, as a host does: unpacked into `dir`, with its
+/// own modelDescription.xml and resources, and takes a step.
 fn instantiate(fmu: &Path, dir: &Path) {
     let mut zip = zip::ZipArchive::new(std::fs::File::open(fmu).unwrap()).unwrap();
     zip.extract(dir).unwrap();
-    let xml = std::fs::read_to_string(dir.join("modelDescription.xml")).unwrap();
-    let guid = xml.split("guid=\"").nth(1).and_then(|rest| rest.split('"').next()).unwrap();
-    let callbacks = Box::new(callbacks());
-    let (name, guid) = (CString::new("installed").unwrap(), CString::new(guid).unwrap());
-    let location = CString::new(format!("file://{}", dir.join("resources").display())).unwrap();
-    let c = unsafe {
-        fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), location.as_ptr(), &*callbacks, 0, 0)
-    };
-    assert!(!c.is_null(), "{} instantiates: {:?}", fmu.display(), messages("installed"));
-    unsafe {
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
-        assert_eq!(fmi2EnterInitializationMode(c), OK);
-        assert_eq!(fmi2ExitInitializationMode(c), OK);
-        assert_eq!(fmi2DoStep(c, 0.0, 1e-3, 1), OK, "{:?}", messages("installed"));
-        fmi2FreeInstance(c);
-    }
+    let model = Model::unpacked(dir);
+    let f = Pair { version: model.versions[0], model }.ready("installed");
+    assert_eq!(f.step(0.0, 1e-3), OK, "{} steps: {:?}", fmu.display(), f.messages());
 }
 
 #[test]
@@ -236,8 +220,10 @@ fn the_installed_packager_runs_from_any_folder_without_cargo_or_the_source_tree(
             }
         }
     }
-    for model in ["PrismController", "PrismPlant"] {
-        instantiate(&out.join("fmu").join(format!("{model}.fmu")), &dir.join(format!("unpacked-{model}")));
+    for (k, folder) in ["fmu", "fmu3", "fmu3/scalars"].into_iter().enumerate() {
+        for model in ["PrismController", "PrismPlant"] {
+            instantiate(&out.join(folder).join(format!("{model}.fmu")), &dir.join(format!("unpacked-{k}-{model}")));
+        }
     }
 
     // The same file again replaces its FMUs; a file of the same name elsewhere is refused.

@@ -65,6 +65,32 @@ pub fn location(dir: &std::path::Path) -> CString {
     CString::new(format!("file://{}", dir.display())).unwrap()
 }
 
+/// The functions both versions have, by their neutral names.
+const NEUTRAL: [(Call, Function); 22] = [
+    (Call::SetDebugLogging, Function::SetDebugLogging),
+    (Call::FreeInstance, Function::FreeInstance),
+    (Call::EnterInitializationMode, Function::EnterInitializationMode),
+    (Call::ExitInitializationMode, Function::ExitInitializationMode),
+    (Call::Terminate, Function::Terminate),
+    (Call::Reset, Function::Reset),
+    (Call::GetFloat64, Function::GetReal),
+    (Call::SetFloat64, Function::SetReal),
+    (Call::GetInt32, Function::GetInteger),
+    (Call::SetInt32, Function::SetInteger),
+    (Call::GetBoolean, Function::GetBoolean),
+    (Call::SetBoolean, Function::SetBoolean),
+    (Call::GetString, Function::GetString),
+    (Call::SetString, Function::SetString),
+    (Call::GetFMUState, Function::GetFMUstate),
+    (Call::SetFMUState, Function::SetFMUstate),
+    (Call::FreeFMUState, Function::FreeFMUstate),
+    (Call::SerializedFMUStateSize, Function::SerializedFMUstateSize),
+    (Call::SerializeFMUState, Function::SerializeFMUstate),
+    (Call::DeserializeFMUState, Function::DeSerializeFMUstate),
+    (Call::GetDirectionalDerivative, Function::GetDirectionalDerivative),
+    (Call::DoStep, Function::DoStep),
+];
+
 /// Calls with a NULL instance (freeing one is a no-op).
 pub fn null_instance_calls() -> Vec<(&'static str, Status)> {
     let c = ptr::null_mut();
@@ -130,61 +156,16 @@ impl Fmi2 {
     }
 
     fn function_of(call: Call) -> Option<Function> {
-        Some(match call {
-            Call::SetDebugLogging => Function::SetDebugLogging,
-            Call::FreeInstance => Function::FreeInstance,
-            Call::EnterInitializationMode => Function::EnterInitializationMode,
-            Call::ExitInitializationMode => Function::ExitInitializationMode,
-            Call::Terminate => Function::Terminate,
-            Call::Reset => Function::Reset,
-            Call::GetFloat64 => Function::GetReal,
-            Call::SetFloat64 => Function::SetReal,
-            Call::GetInt32 => Function::GetInteger,
-            Call::SetInt32 => Function::SetInteger,
-            Call::GetBoolean => Function::GetBoolean,
-            Call::SetBoolean => Function::SetBoolean,
-            Call::GetString => Function::GetString,
-            Call::SetString => Function::SetString,
-            Call::GetFMUState => Function::GetFMUstate,
-            Call::SetFMUState => Function::SetFMUstate,
-            Call::FreeFMUState => Function::FreeFMUstate,
-            Call::SerializedFMUStateSize => Function::SerializedFMUstateSize,
-            Call::SerializeFMUState => Function::SerializeFMUstate,
-            Call::DeserializeFMUState => Function::DeSerializeFMUstate,
-            Call::GetDirectionalDerivative => Function::GetDirectionalDerivative,
-            Call::DoStep => Function::DoStep,
-            Call::Fmi2(f) => f,
-            Call::Fmi3(_) => return None,
-        })
+        match call {
+            Call::Fmi2(f) => Some(f),
+            Call::Fmi3(_) => None,
+            neutral => NEUTRAL.iter().find(|(c, _)| *c == neutral).map(|&(_, f)| f),
+        }
     }
 
     /// The neutral name of one of this version's functions.
     fn call_of(function: Function) -> Call {
-        let neutral = [
-            Call::SetDebugLogging,
-            Call::FreeInstance,
-            Call::EnterInitializationMode,
-            Call::ExitInitializationMode,
-            Call::Terminate,
-            Call::Reset,
-            Call::GetFloat64,
-            Call::SetFloat64,
-            Call::GetInt32,
-            Call::SetInt32,
-            Call::GetBoolean,
-            Call::SetBoolean,
-            Call::GetString,
-            Call::SetString,
-            Call::GetFMUState,
-            Call::SetFMUState,
-            Call::FreeFMUState,
-            Call::SerializedFMUStateSize,
-            Call::SerializeFMUState,
-            Call::DeserializeFMUState,
-            Call::GetDirectionalDerivative,
-            Call::DoStep,
-        ];
-        neutral.into_iter().find(|&c| Fmi2::function_of(c) == Some(function)).unwrap_or(Call::Fmi2(function))
+        NEUTRAL.iter().find(|(_, f)| *f == function).map_or(Call::Fmi2(function), |&(c, _)| c)
     }
 }
 

@@ -72,6 +72,32 @@ pub fn resource_path(dir: &std::path::Path) -> CString {
     CString::new(format!("{}/", dir.display())).unwrap()
 }
 
+/// The functions both versions have, by their neutral names.
+const NEUTRAL: [(Call, Function); 22] = [
+    (Call::SetDebugLogging, Function::SetDebugLogging),
+    (Call::FreeInstance, Function::FreeInstance),
+    (Call::EnterInitializationMode, Function::EnterInitializationMode),
+    (Call::ExitInitializationMode, Function::ExitInitializationMode),
+    (Call::Terminate, Function::Terminate),
+    (Call::Reset, Function::Reset),
+    (Call::GetFloat64, Function::GetFloat64),
+    (Call::SetFloat64, Function::SetFloat64),
+    (Call::GetInt32, Function::GetInt32),
+    (Call::SetInt32, Function::SetInt32),
+    (Call::GetBoolean, Function::GetBoolean),
+    (Call::SetBoolean, Function::SetBoolean),
+    (Call::GetString, Function::GetString),
+    (Call::SetString, Function::SetString),
+    (Call::GetFMUState, Function::GetFMUState),
+    (Call::SetFMUState, Function::SetFMUState),
+    (Call::FreeFMUState, Function::FreeFMUState),
+    (Call::SerializedFMUStateSize, Function::SerializedFMUStateSize),
+    (Call::SerializeFMUState, Function::SerializeFMUState),
+    (Call::DeserializeFMUState, Function::DeserializeFMUState),
+    (Call::GetDirectionalDerivative, Function::GetDirectionalDerivative),
+    (Call::DoStep, Function::DoStep),
+];
+
 /// Calls with a NULL instance (freeing one is a no-op).
 pub fn null_instance_calls() -> Vec<(&'static str, Status)> {
     let c = ptr::null_mut();
@@ -151,61 +177,16 @@ impl Fmi3 {
     }
 
     fn function_of(call: Call) -> Option<Function> {
-        Some(match call {
-            Call::SetDebugLogging => Function::SetDebugLogging,
-            Call::FreeInstance => Function::FreeInstance,
-            Call::EnterInitializationMode => Function::EnterInitializationMode,
-            Call::ExitInitializationMode => Function::ExitInitializationMode,
-            Call::Terminate => Function::Terminate,
-            Call::Reset => Function::Reset,
-            Call::GetFloat64 => Function::GetFloat64,
-            Call::SetFloat64 => Function::SetFloat64,
-            Call::GetInt32 => Function::GetInt32,
-            Call::SetInt32 => Function::SetInt32,
-            Call::GetBoolean => Function::GetBoolean,
-            Call::SetBoolean => Function::SetBoolean,
-            Call::GetString => Function::GetString,
-            Call::SetString => Function::SetString,
-            Call::GetFMUState => Function::GetFMUState,
-            Call::SetFMUState => Function::SetFMUState,
-            Call::FreeFMUState => Function::FreeFMUState,
-            Call::SerializedFMUStateSize => Function::SerializedFMUStateSize,
-            Call::SerializeFMUState => Function::SerializeFMUState,
-            Call::DeserializeFMUState => Function::DeserializeFMUState,
-            Call::GetDirectionalDerivative => Function::GetDirectionalDerivative,
-            Call::DoStep => Function::DoStep,
-            Call::Fmi3(f) => f,
-            Call::Fmi2(_) => return None,
-        })
+        match call {
+            Call::Fmi3(f) => Some(f),
+            Call::Fmi2(_) => None,
+            neutral => NEUTRAL.iter().find(|(c, _)| *c == neutral).map(|&(_, f)| f),
+        }
     }
 
     /// The neutral name of one of this version's functions.
     fn call_of(function: Function) -> Call {
-        let neutral = [
-            Call::SetDebugLogging,
-            Call::FreeInstance,
-            Call::EnterInitializationMode,
-            Call::ExitInitializationMode,
-            Call::Terminate,
-            Call::Reset,
-            Call::GetFloat64,
-            Call::SetFloat64,
-            Call::GetInt32,
-            Call::SetInt32,
-            Call::GetBoolean,
-            Call::SetBoolean,
-            Call::GetString,
-            Call::SetString,
-            Call::GetFMUState,
-            Call::SetFMUState,
-            Call::FreeFMUState,
-            Call::SerializedFMUStateSize,
-            Call::SerializeFMUState,
-            Call::DeserializeFMUState,
-            Call::GetDirectionalDerivative,
-            Call::DoStep,
-        ];
-        neutral.into_iter().find(|&c| Fmi3::function_of(c) == Some(function)).unwrap_or(Call::Fmi3(function))
+        NEUTRAL.iter().find(|(_, f)| *f == function).map_or(Call::Fmi3(function), |&(c, _)| c)
     }
 
     /// A variable's value reference and element count in this description (`time` too).

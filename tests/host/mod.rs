@@ -24,7 +24,7 @@ pub use ftc_fmu::fmu::lifecycle::State;
 pub use models::{all, pairs, Model, Pair, Version};
 
 use std::collections::HashMap;
-use std::sync::Mutex;
+use std::sync::{LazyLock, Mutex};
 
 /// The status of a call, whichever version made it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -51,15 +51,15 @@ pub struct Logged {
 }
 
 /// Everything every instance logged, by instance name (unique per instance: see [`unique`]).
-static LOGGED: Mutex<Option<HashMap<String, Vec<Logged>>>> = Mutex::new(None);
+static LOGGED: LazyLock<Mutex<HashMap<String, Vec<Logged>>>> = LazyLock::new(Default::default);
 
 pub fn record(instance: &str, logged: Logged) {
-    LOGGED.lock().unwrap().get_or_insert_with(HashMap::new).entry(instance.to_string()).or_default().push(logged);
+    LOGGED.lock().unwrap().entry(instance.to_string()).or_default().push(logged);
 }
 
 /// What the instance of this name logged so far.
 pub fn logged(instance: &str) -> Vec<Logged> {
-    LOGGED.lock().unwrap().as_ref().and_then(|m| m.get(instance).cloned()).unwrap_or_default()
+    LOGGED.lock().unwrap().get(instance).cloned().unwrap_or_default()
 }
 
 pub fn messages(instance: &str) -> Vec<String> {

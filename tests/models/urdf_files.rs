@@ -1,31 +1,22 @@
 //! URDF files and robot FMU resources as users and attackers hand them over, one by one (issue
 //! 17): each hostile input is refused with the file, the element and why, in bounded time and
-//! memory; awkward names round-trip through arm.ini into a working instance; a chain may start at
-//! any link (--base) and run up to 12 joints.
+//! memory; awkward names round-trip through arm.ini into a working instance (in every FMI
+//! version); a chain may start at any link (--base) and run up to 12 joints.
 
-mod common;
-#[path = "extremes/mod.rs"]
-mod extremes;
-
-use common::{callbacks, longest_step};
-use extremes::{returns_within, LIVENESS};
-use fmi_sys::fmi2::*;
+use crate::host::extremes::{returns_within, LIVENESS};
+use crate::host::models::Model;
+use crate::host::{longest_step, Host, Pair, Version, DISCARD, OK};
 use ftc_fmu::core::manipulator::{Manipulator, Vector};
-use ftc_fmu::fmi2::{
-    fmi2DoStep, fmi2EnterInitializationMode, fmi2ExitInitializationMode, fmi2FreeFMUstate, fmi2FreeInstance,
-    fmi2GetFMUstate, fmi2Instantiate, fmi2SetFMUstate, fmi2SetupExperiment,
-};
 use ftc_fmu::models::robot::{self, RobotSpec, Role};
 use ftc_fmu::urdf::{self, Ends};
 use nalgebra::{Rotation3, Vector3};
-use std::ffi::CString;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-const ARM: &str = include_str!("urdf/three_joint_arm.urdf");
+const ARM: &str = include_str!("../urdf/three_joint_arm.urdf");
 
 fn scratch(name: &str) -> PathBuf {
-    let dir = common::scratch_root().join(format!("ftc-urdf-files-{}-{name}", std::process::id()));
+    let dir = crate::host::scratch_root().join(format!("ftc-urdf-files-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     dir
@@ -39,26 +30,10 @@ fn resources_of(spec: &RobotSpec, name: &str) -> PathBuf {
     dir
 }
 
-/// fmi2Instantiate of the plant in `resources` with the GUID of `spec` (null if refused). The
-/// callbacks must outlive the instance: they are leaked, a few bytes per test instance.
-fn instantiate_plant(spec: &RobotSpec, resources: &Path, instance: &str) -> fmi2Component {
-    let guid = CString::new(robot::describe(Role::Plant, spec).guid).unwrap();
-    let location = CString::new(format!("file://{}", resources.display())).unwrap();
-    let name = CString::new(instance).unwrap();
-    let callbacks: &'static fmi2CallbackFunctions = Box::leak(Box::new(callbacks()));
-    unsafe {
-        fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), location.as_ptr(), callbacks, 0, 0)
-    }
-}
-
-/// Whether the plant in `resources` with the GUID of `spec` instantiates.
-fn instantiates(spec: &RobotSpec, resources: &Path, instance: &str) -> bool {
-    let c = instantiate_plant(spec, resources, instance);
-    let made = !c.is_null();
-    if made {
-        unsafe { fmi2FreeInstance(c) };
-    }
-    made
+/// The plant of `spec` with the GUID of its description, instantiated with `resources`, in
+/// `version`: the instance, or the refusal's message.
+fn plant(spec: &RobotSpec, resources: &Path, version: Version, label: &str) -> Result<Box<dyn Host>, String> {
+    Pair { version, model: Model::of_robot(spec.clone(), Role::Plant, Some(resources)) }.try_instantiate(label)
 }
 
 fn refused(text: &str, ends: Ends) -> String {
@@ -98,12 +73,17 @@ fn a_20000_link_fixed_branch_instantiates_on_a_small_stack_and_rides_on_its_link
     let forearm = spec.robot.joints[2].joint.link.mass;
     assert!((forearm - (0.8 + 0.2 + 20.0)).abs() < 1e-9, "{forearm}");
     let resources = resources_of(&spec, "deep");
-    // What a host's worker thread may offer: far less than a recursive walk of 20 000 links needs.
-    let on_small_stack = std::thread::Builder::new()
-        .stack_size(256 * 1024)
-        .spawn(move || instantiates(&spec, &resources, "deep"))
-        .unwrap();
-    assert!(on_small_stack.join().expect("instantiation overflowed the stack"), "{}", common::last_message("deep"));
+    for version in Version::ALL {
+        let (spec, resources) = (spec.clone(), resources.clone());
+        // What a host's worker thread may offer: far less than a recursive walk of 20 000 links
+        // needs.
+        let on_small_stack = std::thread::Builder::new()
+            .stack_size(256 * 1024)
+            .spawn(move || plant(&spec, &resources, version, "deep").map(|_| ()))
+            .unwrap();
+        let made = on_small_stack.join().expect("instantiation overflowed the stack");
+        assert!(made.is_ok(), "{version}: {made:?}");
+    }
 }
 
 /// The best of three parse times of `text`.
@@ -150,9 +130,10 @@ fn a_fifo_or_a_device_as_a_resource_is_refused_at_once() {
         returns_within(LIVENESS, move || {
             let e = RobotSpec::from_resources(&dir).unwrap_err();
             assert!(e.contains("arm.urdf is ") && e.contains(kind) && e.contains("only a regular file"), "{e}");
-            let instance = format!("hostile-{}", kind.len());
-            assert!(!instantiates(&spec, &dir, &instance));
-            assert!(common::last_message(&instance).contains(kind), "{:?}", common::messages(&instance));
+            for version in Version::ALL {
+                let refusal = plant(&spec, &dir, version, "hostile").err().expect("refused");
+                assert!(refusal.contains(kind), "{version}: {refusal}");
+            }
         });
     }
 }
@@ -168,7 +149,10 @@ fn names_with_spaces_and_newlines_round_trip_into_an_instance() {
         assert_eq!(spec.robot.tip, link);
         let dir = resources_of(&spec, "odd");
         assert_eq!(RobotSpec::from_resources(&dir).unwrap(), spec);
-        assert!(instantiates(&spec, &dir, "odd"), "{}", common::last_message("odd"));
+        for version in Version::ALL {
+            let made = plant(&spec, &dir, version, "odd").map(|_| ());
+            assert!(made.is_ok(), "{version}: {made:?}");
+        }
     }
 }
 
@@ -472,18 +456,6 @@ fn chains_of_up_to_12_joints_are_read_and_their_dynamics_hold_together() {
     assert_eq!(urdf::parse("long.urdf", &arm_of(13), Ends { base: Some("l1"), tip: None }).unwrap().joints.len(), 12);
 }
 
-/// A plant of `spec` in `resources`, instantiated, initialised at t = 0 and ready to step.
-fn stepping_plant(spec: &RobotSpec, resources: &Path, instance: &str) -> fmi2Component {
-    let c = instantiate_plant(spec, resources, instance);
-    unsafe {
-        assert!(!c.is_null(), "{:?}", common::messages(instance));
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), common::OK);
-        assert_eq!(fmi2EnterInitializationMode(c), common::OK);
-        assert_eq!(fmi2ExitInitializationMode(c), common::OK);
-        c
-    }
-}
-
 /// A call's work is bounded by its cost, not by a count of substeps: the 12-joint plant takes a
 /// 1000 s step (a million substeps, over a minute) as Discard naming the longest step its budget
 /// pays for, far shorter than the paper arm's 1000 s; that step then succeeds.
@@ -491,25 +463,21 @@ fn stepping_plant(spec: &RobotSpec, resources: &Path, instance: &str) -> fmi2Com
 fn a_costly_plant_discards_a_long_step_naming_one_that_its_budget_pays_for() {
     let spec = RobotSpec::new("long.urdf", &arm_of(12), Some("Long"), None).unwrap();
     let resources = resources_of(&spec, "budget");
-    let c = stepping_plant(&spec, &resources, "budget");
-    let mut saved: fmi2FMUstate = std::ptr::null_mut();
-    assert_eq!(unsafe { fmi2GetFMUstate(c, &mut saved) }, common::OK);
-    let status = unsafe { fmi2DoStep(c, 0.0, 1000.0, 1) };
-    assert_eq!(status, common::DISCARD);
-    let message = common::last_message("budget");
-    let longest = longest_step(&message);
-    assert!(longest > 1.0 && longest < 100.0, "{message}");
-    assert!(message.contains("for this 12-joint arm"), "{message}");
-    if cfg!(feature = "slow-tests") {
-        // Discard means a smaller step can succeed: back at the last good state (a discarded
-        // step leaves the instance where only that, or terminating, is allowed), the step it
-        // names does (a few seconds).
-        assert_eq!(unsafe { fmi2SetFMUstate(c, saved) }, common::OK);
-        let status = unsafe { fmi2DoStep(c, 0.0, longest, 1) };
-        assert_eq!(status, common::OK, "{:?}", common::messages("budget"));
-    }
-    unsafe {
-        fmi2FreeFMUstate(c, &mut saved);
-        fmi2FreeInstance(c);
+    for version in Version::ALL {
+        let f = plant(&spec, &resources, version, "budget").unwrap();
+        f.initialise();
+        let saved = f.get_state();
+        assert_eq!(f.step(0.0, 1000.0), DISCARD, "{version}");
+        let message = f.last_message();
+        let longest = longest_step(&message);
+        assert!(longest > 1.0 && longest < 100.0, "{version}: {message}");
+        assert!(message.contains("for this 12-joint arm"), "{version}: {message}");
+        if cfg!(feature = "slow-tests") {
+            // Discard means a smaller step can succeed: back at the last good state, the step it
+            // names does (a few seconds).
+            assert_eq!(f.set_state(saved), OK);
+            assert_eq!(f.step(0.0, longest), OK, "{version}: {:?}", f.messages());
+        }
+        f.free_state(saved);
     }
 }
