@@ -3,11 +3,11 @@
 //! controller's presets under presets/. The interface stays reviewable, and a change to it shows
 //! in the diff. With UPDATE_GOLDEN=1 the test rewrites them instead.
 
-use ftc_fmu::fmu::xml::fmi3::{self, Flavour};
-use ftc_fmu::fmu::xml::{fmi2, ssp};
+use ftc_fmu::fmu::edition::{Flavour, FmiVersion};
+use ftc_fmu::fmu::xml::{fmi2, fmi3, ssp};
 use ftc_fmu::models::controller;
 use ftc_fmu::models::presets::PRESETS;
-use ftc_fmu::models::registry::{FmiVersion, MODELS};
+use ftc_fmu::models::registry::MODELS;
 use std::path::{Path, PathBuf};
 
 fn root() -> PathBuf {

@@ -179,7 +179,8 @@ fn the_xml_written_for_awkward_names_is_well_formed() {
         .replace("\"forearm\"", "\" fore&#9;arm\"");
     let spec = RobotSpec::new("odd <&\"'>.urdf", &text, Some("Odd"), None).unwrap();
     assert_eq!(spec.robot.joints[1].name, "a <&\"'> b\nc");
-    use ftc_fmu::fmu::xml::fmi3::{self, Flavour};
+    use ftc_fmu::fmu::edition::Flavour;
+    use ftc_fmu::fmu::xml::fmi3;
     // FMI 2.0 (no flavour), FMI 3.0 in both flavours.
     let editions = [None, Some(Flavour::Arrays), Some(Flavour::Scalars)];
     for (role, edition) in Role::ALL.into_iter().flat_map(|r| editions.map(|e| (r, e))) {

@@ -6,7 +6,8 @@
 //! first.
 
 use crate::fmu::description::ModelDescription;
-pub use crate::fmu::xml::fmi3::{type_name, Flavour, Fmi3Variable, TIME, TIME_NAME};
+pub use crate::fmu::edition::Flavour;
+pub use crate::fmu::xml::fmi3::{type_name, Fmi3Variable, TIME, TIME_NAME};
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};
 

@@ -205,19 +205,66 @@ impl ModelDescription {
         }
     }
 
-    /// Sets the GUID to the hash of the FMI 2.0 XML (written with the placeholder) and of
-    /// `extra`, whatever else defines the model; refuses a description that breaks its invariants.
+    /// Sets the GUID to the hash of the canonical encoding of the interface and of `extra`,
+    /// whatever else defines the model (a robot's URDF and settings); refuses a description that
+    /// breaks its invariants.
     pub fn seal(mut self, extra: &[&str]) -> Result<ModelDescription, String> {
         self.check()?;
         self.access = self.positions.iter().map(|&p| self.variables.get(p as usize).map(Access::of)).collect();
-        self.guid = super::guid::PLACEHOLDER.to_string();
-        let mut text = super::xml::fmi2::model_description(&self);
+        let mut bytes = self.canonical();
         for part in extra {
-            text.push('\n');
-            text.push_str(part);
+            Canonical(&mut bytes).text(part);
         }
-        self.guid = super::guid::of(&text);
+        self.guid = super::guid::of(&bytes);
         Ok(self)
+    }
+
+    /// Every field that defines the interface, in a fixed order, as bytes: the GUID is their hash,
+    /// so that it changes exactly when the interface does (and not when a writer's layout does).
+    ///
+    /// ```text
+    /// "ftc-fmu interface 1" · model name · model identifier · description ·
+    /// experiment start, stop, step · fixed internal step (flag + value) ·
+    /// variables (count, then each: name, kind, causality, variability, min, max, start, unit,
+    ///   description, slot, array (or u32::MAX), dependencies, initial dependencies,
+    ///   feeds-through) · arrays (count, then each: name, description, its elements)
+    /// ```
+    /// Texts are a u32 byte count and the UTF-8 bytes, numbers their little-endian bits, enums a
+    /// u8 in declaration order, dependencies the time flag and the sorted value references.
+    pub fn canonical(&self) -> Vec<u8> {
+        let mut bytes = Vec::new();
+        let mut out = Canonical(&mut bytes);
+        out.text("ftc-fmu interface 1");
+        out.text(&self.model_name);
+        out.text(&self.model_identifier);
+        out.text(&self.description);
+        let e = &self.experiment;
+        [e.start, e.stop, e.step].into_iter().for_each(|x| out.number(x));
+        out.byte(self.fixed_internal_step_size.is_some() as u8);
+        out.number(self.fixed_internal_step_size.unwrap_or(0.0));
+        out.count(self.variables.len());
+        for v in &self.variables {
+            out.text(&v.name);
+            out.byte(v.kind as u8);
+            out.byte(v.causality as u8);
+            out.byte(v.variability as u8);
+            [v.min, v.max, v.start].into_iter().for_each(|x| out.number(x));
+            out.text(&v.unit);
+            out.text(&v.description);
+            out.count(v.slot);
+            out.count(v.array.unwrap_or(u32::MAX as usize));
+            out.dependencies(&v.dependencies);
+            out.dependencies(&v.initial_dependencies);
+            out.byte(v.feeds_through as u8);
+        }
+        out.count(self.arrays.len());
+        for a in &self.arrays {
+            out.text(&a.name);
+            out.text(&a.description);
+            out.count(a.elements.len());
+            a.elements.iter().for_each(|&e| out.count(e));
+        }
+        bytes
     }
 
     /// The variable with this value reference, if any.
@@ -321,6 +368,30 @@ impl ModelDescription {
             }
         }
         Ok(())
+    }
+}
+
+/// The writer of [`ModelDescription::canonical`].
+struct Canonical<'a>(&'a mut Vec<u8>);
+
+impl Canonical<'_> {
+    fn byte(&mut self, b: u8) {
+        self.0.push(b);
+    }
+    fn count(&mut self, n: usize) {
+        self.0.extend((n as u32).to_le_bytes());
+    }
+    fn number(&mut self, x: f64) {
+        self.0.extend(x.to_bits().to_le_bytes());
+    }
+    fn text(&mut self, text: &str) {
+        self.count(text.len());
+        self.0.extend(text.as_bytes());
+    }
+    fn dependencies(&mut self, deps: &Dependencies) {
+        self.byte(deps.time as u8);
+        self.count(deps.knowns.len());
+        deps.knowns.iter().for_each(|&k| self.count(k as usize));
     }
 }
 

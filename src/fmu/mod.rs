@@ -10,6 +10,8 @@
 //!   containment) and the FMU states a host holds.
 //! - [`instance`]: checks and transactional sets, the step and time policy, snapshots;
 //!   [`simulation`]: what an instance simulates and an FMU state saves.
+//! - [`edition`]: the FMI versions and the editions of a model (FMI 2.0, FMI 3.0 with arrays or
+//!   scalars), and how value references number its variables in each.
 //! - [`lifecycle`]: the states of an instance; [`status`]: the status of a call.
 //! - [`serialize`], [`codec`]: the FMU state as versioned, checked bytes.
 //! - [`logger`]: the host's logger by category; [`panics`]: nothing unwinds into the host;
@@ -20,6 +22,7 @@ pub mod codec;
 pub mod compose;
 pub mod declaration;
 pub mod description;
+pub mod edition;
 pub mod guid;
 pub mod instance;
 pub mod lifecycle;

@@ -14,9 +14,9 @@
 
 use super::codec::{StateReader as Reader, StateWriter};
 use super::description::{Kind, ValueStore, Variable};
-use super::instance::{check_value, Simulation};
 use super::lifecycle::State;
 use super::model::{Exchange, Model};
+use super::simulation::{check_value, Simulation};
 use crate::core::num::Num;
 
 const MAGIC: &[u8; 8] = b"FTCFMUS\0";

@@ -11,9 +11,9 @@
 
 use super::controller::{self as c, NominalArm, SampledController};
 use super::declaration::{CONTROLLER, PLANT};
+use super::entry::ModelEntry;
 use super::joints::read;
 use super::plant::{self as p, SimulatedArm, TrueArm};
-use super::registry::ModelEntry;
 use crate::core::monitor::{Monitor, MonitorSettings};
 use crate::fmu::codec::{StateReader, StateWriter};
 use crate::fmu::compose::{compose, offsets, Part, Wire};

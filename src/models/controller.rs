@@ -11,9 +11,9 @@
 //! of the observer each, with q and the torque the plant receives (`tau` at t) held.
 
 use super::declaration::{CONTROLLER, PAPER};
+use super::entry::ModelEntry;
 use super::joints::{read, write};
 use super::presets::PRESETS;
-use super::registry::ModelEntry;
 use super::{torque_limit, two_link_arm};
 use crate::core::arm2::TwoLinkArm;
 use crate::core::control::{Command, ControlLaw, Controller, LowPass, TrackingGains};

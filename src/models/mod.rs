@@ -1,10 +1,11 @@
 //! One small file per FMU, each mapping its declared variables onto the core, and the table
-//! of them all (registry.rs). A model reads its values through slot constants of its
+//! of them all (registry.rs), whose entries entry.rs defines. A model reads its values through slot constants of its
 //! declaration, so it cannot name a variable its interface does not have.
 
 pub mod closed_loop;
 pub mod controller;
 pub mod declaration;
+pub mod entry;
 mod joints;
 pub mod pass_through;
 pub mod plant;

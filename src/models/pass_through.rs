@@ -2,11 +2,12 @@
 //! of them in the arm loop's call pattern (2 inputs, 8 or 12 outputs read per step) measures its
 //! own overhead (bench/closed_loop.py). Packaged under target/fmu/bench/.
 
-use super::registry::{FmiVersion, ModelEntry};
+use super::entry::ModelEntry;
 use crate::fmu::codec::{StateReader, StateWriter};
 use crate::fmu::declaration::{Declaration, Entry, NoFacts, ALL_VARIANTS};
 use crate::fmu::description::ModelDescription;
 use crate::fmu::description::{Experiment, Header};
+use crate::fmu::edition::FmiVersion;
 use crate::fmu::model::FixedModel;
 use crate::fmu::model::{Exchange, Model, StepRefusal, StepWarning};
 

@@ -5,8 +5,8 @@
 //! viscous or Coulomb friction, as a robot's from its URDF may).
 
 use super::declaration::{PAPER, PLANT};
+use super::entry::ModelEntry;
 use super::joints::{read, write};
-use super::registry::ModelEntry;
 use super::{pair, torque_limit, two_link_arm};
 use crate::core::arm2::TwoLinkArm;
 use crate::core::num::{Num, Nums};

@@ -3,59 +3,12 @@
 //! entry, and the tests find the models here. Robots from a URDF are built from the FMU's
 //! resources instead (their interface is the URDF's).
 
+use super::entry::{boxed, Component, ModelEntry};
 use super::robot::{self, RobotClosedLoop, RobotController, RobotPlant, RobotSpec, RobotStore, Role};
 use super::{closed_loop, controller, pass_through, plant};
-use crate::fmu::description::ModelDescription;
-use crate::fmu::instance::{Dialect, Instance, Slave};
+use crate::fmu::instance::Dialect;
 use crate::fmu::logger::Logger;
-use crate::fmu::model::{FixedModel, Model};
 use std::path::Path;
-
-/// What a shell holds per instance.
-pub type Component = Box<dyn Slave>;
-
-/// The FMI versions an FMU is written for.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum FmiVersion {
-    Fmi2,
-    Fmi3,
-}
-
-/// One model: its interface, how to make an instance, and what its FMU carries.
-pub struct ModelEntry {
-    pub description: fn() -> &'static ModelDescription,
-    pub(crate) instantiate: fn(Logger, &'static Dialect) -> Result<Component, String>,
-    /// The documentation's overview, as HTML.
-    pub overview: &'static str,
-    /// Files the FMU carries under resources/ (name, bytes).
-    pub resources: fn() -> Vec<(String, Vec<u8>)>,
-    pub versions: &'static [FmiVersion],
-    /// The folder under target/fmu (and target/fmu3) the packager writes it to; "" for the top.
-    pub folder: &'static str,
-}
-
-impl ModelEntry {
-    /// The entry of a model with a fixed interface, written for both FMI versions, without
-    /// resources.
-    pub const fn of<M: FixedModel>(overview: &'static str) -> ModelEntry {
-        ModelEntry {
-            description: M::description,
-            instantiate: instantiate_with::<M>,
-            overview,
-            resources: Vec::new,
-            versions: &[FmiVersion::Fmi2, FmiVersion::Fmi3],
-            folder: "",
-        }
-    }
-}
-
-fn boxed<M: Model>(logger: Logger, dialect: &'static Dialect, start: M::Store) -> Result<Component, String> {
-    Ok(Box::new(Instance::<M>::new(logger, dialect, start)?))
-}
-
-fn instantiate_with<M: FixedModel>(logger: Logger, dialect: &'static Dialect) -> Result<Component, String> {
-    boxed::<M>(logger, dialect, M::start())
-}
 
 /// Every model of this library with a fixed interface.
 pub static MODELS: [&ModelEntry; 4] = [&controller::ENTRY, &plant::ENTRY, &closed_loop::ENTRY, &pass_through::ENTRY];

@@ -1,10 +1,9 @@
 //! documentation/index.html of an FMU, for either FMI version: what the model is, the paper, the
 //! platforms, every variable, the FMI 3.0 arrays, and how to wire the two FMUs.
 
-use super::fmu::Edition;
 use ftc_fmu::fmu::description::{Kind, ModelDescription};
+use ftc_fmu::fmu::edition::{Edition, Flavour, FmiVersion};
 use ftc_fmu::fmu::xml::{self, escape, fmi3};
-use ftc_fmu::models::registry::FmiVersion;
 
 pub const PAPER: &str = "D. T. Tran, T. V. Nguyen, Q. D. Le, H.-J. Kang, \
     <em>Observer-Based Fault-Tolerant Control for Uncertain Robot Manipulators without Velocity Measurements</em>, \
@@ -161,10 +160,8 @@ pub fn index(edition: Edition, d: &ModelDescription, page: &Page, folders: &[&st
         .collect();
     let (wiring, overview) = match edition {
         Edition::Fmi2 => (WIRING_FMI2, page.overview.to_string()),
-        Edition::Fmi3(fmi3::Flavour::Arrays) => (WIRING_FMI3, page.overview.replace("fmi2DoStep", "fmi3DoStep")),
-        Edition::Fmi3(fmi3::Flavour::Scalars) => {
-            (WIRING_FMI3_SCALARS, page.overview.replace("fmi2DoStep", "fmi3DoStep"))
-        }
+        Edition::Fmi3(Flavour::Arrays) => (WIRING_FMI3, page.overview.replace("fmi2DoStep", "fmi3DoStep")),
+        Edition::Fmi3(Flavour::Scalars) => (WIRING_FMI3_SCALARS, page.overview.replace("fmi2DoStep", "fmi3DoStep")),
     };
     let guid = match edition {
         Edition::Fmi2 => d.guid.clone(),

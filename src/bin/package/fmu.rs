@@ -4,8 +4,8 @@
 
 use super::documentation::{self, Page};
 use ftc_fmu::fmu::description::ModelDescription;
-use ftc_fmu::fmu::xml::{self, fmi3::Flavour};
-use ftc_fmu::models::registry::FmiVersion;
+use ftc_fmu::fmu::edition::FmiVersion;
+use ftc_fmu::fmu::xml;
 use std::borrow::Cow;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -19,42 +19,7 @@ pub struct Binary {
     pub library: Cow<'static, [u8]>,
 }
 
-/// What one archive is written as: FMI 2.0, or FMI 3.0 in one of its flavours.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Edition {
-    Fmi2,
-    Fmi3(Flavour),
-}
-
-impl Edition {
-    /// The archives of a model written for `version`: FMI 3.0 in both flavours.
-    pub fn of(version: FmiVersion) -> &'static [Edition] {
-        match version {
-            FmiVersion::Fmi2 => &[Edition::Fmi2],
-            FmiVersion::Fmi3 => &[Edition::Fmi3(Flavour::Arrays), Edition::Fmi3(Flavour::Scalars)],
-        }
-    }
-
-    pub fn version(self) -> FmiVersion {
-        match self {
-            Edition::Fmi2 => FmiVersion::Fmi2,
-            Edition::Fmi3(_) => FmiVersion::Fmi3,
-        }
-    }
-
-    /// Where its archives go under the packager's output folder (target/ by default): fmu/,
-    /// fmu3/, fmu3/scalars/.
-    pub fn folder(self, out: &Path) -> PathBuf {
-        match self {
-            Edition::Fmi2 => out.join("fmu"),
-            Edition::Fmi3(Flavour::Arrays) => out.join("fmu3"),
-            Edition::Fmi3(Flavour::Scalars) => out.join("fmu3").join("scalars"),
-        }
-    }
-
-    /// Every edition, in the order the packager writes them.
-    pub const ALL: [Edition; 3] = [Edition::Fmi2, Edition::Fmi3(Flavour::Arrays), Edition::Fmi3(Flavour::Scalars)];
-}
+pub use ftc_fmu::fmu::edition::Edition;
 
 /// FMI 3.0's platform tuple for an FMI 2.0 platform folder.
 fn platform_folder(version: FmiVersion, fmi2_platform: &str) -> Result<&'static str, String> {

@@ -12,6 +12,7 @@
 use super::{base_unit_attributes, causality_name, escape, number, value, variability_name};
 use super::{AUTHOR, GENERATION_TOOL, VERSION};
 use crate::fmu::description::{Causality, Dependencies, Kind, ModelDescription, Variable};
+use crate::fmu::edition::Flavour;
 use crate::fmu::logger::CATEGORIES;
 use crate::fmu::units::distinct;
 use std::collections::BTreeSet;
@@ -27,38 +28,6 @@ pub fn type_name(kind: Kind) -> &'static str {
         Kind::Real => "Float64",
         Kind::Integer => "Int32",
         Kind::Boolean => "Boolean",
-    }
-}
-
-/// How an FMI 3.0 description shows the per-joint signals and vectors.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Flavour {
-    /// As arrays (`q` with `<Dimension start="n"/>`): target/fmu3/.
-    Arrays,
-    /// Every element its own scalar variable (`q[1]` … `q[n]`, as in FMI 2.0): target/fmu3/scalars/,
-    /// for hosts that take every FMI 3.0 variable for a scalar (OMSimulator 2.x, ecos 0.7).
-    Scalars,
-}
-
-impl Flavour {
-    /// What the scalar flavour appends to the GUID in its instantiationToken: the token the host
-    /// passes to fmi3InstantiateCoSimulation tells the instance which description it read.
-    const SCALARS_TOKEN: &'static str = "+scalars";
-
-    /// The instantiationToken of a model with this GUID in this flavour.
-    pub fn token(self, guid: &str) -> String {
-        match self {
-            Flavour::Arrays => guid.to_string(),
-            Flavour::Scalars => format!("{guid}{}", Flavour::SCALARS_TOKEN),
-        }
-    }
-
-    /// The GUID and the flavour an instantiationToken names.
-    pub fn of_token(token: &str) -> (&str, Flavour) {
-        match token.strip_suffix(Flavour::SCALARS_TOKEN) {
-            Some(guid) => (guid, Flavour::Scalars),
-            None => (token, Flavour::Arrays),
-        }
     }
 }
 
