@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="ArmClosedLoop"
-  instantiationToken="{054ed2ea-25af-37df-5d06-1f164b8b6e4b}"
+  instantiationToken="{5705efea-7560-8230-9776-313557abea08}"
   description="The ArmController and the ArmPlant wired in one FMU (plant q to controller q, controller tau to plant tau), stepped together at the controller's sample period inside each communication step"
   author="ftc-fmu"
   version="0.1.0"

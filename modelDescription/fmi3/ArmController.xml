@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="ArmController"
-  instantiationToken="{76419f64-1099-a7e2-b673-958d904167da}"
+  instantiationToken="{08b0535d-a3cb-0177-3673-4ca18997897b}"
   description="Extended state observer and computed-torque fault-tolerant controller for a 2-DOF robot arm (Tran et al., Actuators 2024, 13, 207)"
   author="ftc-fmu"
   version="0.1.0"

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="ArmPlant"
-  instantiationToken="{2ad19b80-3ee3-56f3-b104-1bdf7349e734}"
+  instantiationToken="{79d588e0-5080-adf2-488a-0e1b20c4afcb}"
   description="2-DOF planar robot arm with friction, disturbance and injected actuator faults (Tran et al., Actuators 2024, 13, 207), integrated with RK4 substeps between communication points"
   author="ftc-fmu"
   version="0.1.0"

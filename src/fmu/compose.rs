@@ -1,12 +1,66 @@
 //! A model composed of parts wired together, described from its parts' descriptions: every
 //! variable of each part under the part's prefix (`controller.kp`), except the inputs that a wire
 //! feeds from another part's output, which become internal; then the composite's own variables.
-//! Its store is the parts' stores one after the other, then its own: a part's slots are offset,
-//! never renumbered, so that a part reads its values with its own constants.
+//! Its store is laid out by its [`Layout`]: the parts' slots one after the other, then its own; a
+//! part's slots are offset, never renumbered, so that a part reads its values with its own
+//! constants, through a view of the composite's store that the same layout cuts.
 
 use super::declaration::{resolve_dependencies, Declaration, Facts};
 use super::description::{Array, Dependencies, Header, Kind, ModelDescription, Variable};
+use super::store::{Values, ValuesMut};
 use std::collections::BTreeSet;
+
+/// Where a composite's values sit in its store: per kind, each part's slots one after the
+/// other, then the composite's own. The one statement of that order: [`compose`] places the
+/// parts' variables by it, and the composite's model cuts its values by it into its parts' views.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Layout<const P: usize> {
+    /// Slots per kind (Real, Integer, Boolean) of each part, in order.
+    pub parts: [[usize; 3]; P],
+}
+
+impl<const P: usize> Layout<P> {
+    pub const fn new(parts: [[usize; 3]; P]) -> Self {
+        Layout { parts }
+    }
+
+    /// The first slot per kind of part `k`; of the composite's own variables for `k` = P.
+    pub const fn offset(&self, k: usize) -> [usize; 3] {
+        let mut at = [0; 3];
+        let mut p = 0;
+        while p < k {
+            let mut kind = 0;
+            while kind < 3 {
+                at[kind] += self.parts[p][kind];
+                kind += 1;
+            }
+            p += 1;
+        }
+        at
+    }
+
+    /// The parts' values and the composite's own, to read.
+    pub fn split<'a>(&self, values: Values<'a>) -> ([Values<'a>; P], Values<'a>) {
+        let mut rest = values;
+        let parts = std::array::from_fn(|k| {
+            let (part, after) = rest.split_at(self.parts[k]);
+            rest = after;
+            part
+        });
+        (parts, rest)
+    }
+
+    /// The parts' values and the composite's own, to read and write.
+    pub fn split_mut<'a>(&self, values: ValuesMut<'a>) -> ([ValuesMut<'a>; P], ValuesMut<'a>) {
+        let mut rest = values;
+        let parts = std::array::from_fn(|k| {
+            let (part, after) = std::mem::take(&mut rest).split_at(self.parts[k]);
+            rest = after;
+            part
+        });
+        (parts, rest)
+    }
+}
 
 /// One part: the prefix of its variables and its description.
 pub struct Part<'d> {
@@ -22,35 +76,27 @@ pub struct Wire {
     pub input: &'static str,
 }
 
-/// The slot offset of each part per kind (Real, Integer, Boolean), and where the composite's own
-/// variables start.
-pub fn offsets(parts: &[Part]) -> (Vec<[usize; 3]>, [usize; 3]) {
-    let mut next = [0usize; 3];
-    let mut out = Vec::new();
-    for p in parts {
-        out.push(next);
-        for kind in Kind::ALL {
-            next[kind as usize] += p.description.count(kind);
-        }
-    }
-    (out, next)
-}
-
 /// The element suffix of a name that `base` starts: "[2]" for base "q" and name "q[2]".
 fn suffix<'n>(name: &'n str, base: &str) -> Option<&'n str> {
     let rest = name.strip_prefix(base)?;
     (rest.is_empty() || rest.starts_with('[')).then_some(rest)
 }
 
-/// The composite's description (not yet sealed).
-pub fn compose(
+/// The composite's description (not yet sealed), its store laid out by `layout`.
+pub fn compose<const P: usize>(
     header: Header,
-    parts: &[Part],
+    parts: &[Part; P],
+    layout: &Layout<P>,
     wires: &[Wire],
     own: &Declaration,
     facts: &dyn Facts,
 ) -> ModelDescription {
-    let (offsets, own_offset) = offsets(parts);
+    for (k, part) in parts.iter().enumerate() {
+        let counts = Kind::ALL.map(|kind| part.description.count(kind));
+        assert_eq!(counts, layout.parts[k], "the layout gives part {} its slots", part.prefix);
+    }
+    let offsets: [[usize; 3]; P] = std::array::from_fn(|k| layout.offset(k));
+    let own_offset = layout.offset(P);
     // Which part variables stay, and their composite value references.
     let wired = |p: usize, v: &Variable| wires.iter().any(|w| w.to == p && suffix(&v.name, w.input).is_some());
     let mut index = Vec::new();
@@ -95,8 +141,16 @@ pub fn compose(
     }
     let mut variables = Vec::new();
     let mut arrays: Vec<Array> = Vec::new();
+    // The slots of the wired inputs hold their part's starts, though no variable names them.
+    let mut unnamed = Vec::new();
     for (p, part) in parts.iter().enumerate() {
         let d = part.description;
+        let offset = |kind: Kind, slot: usize| slot + offsets[p][kind as usize];
+        let wired_starts =
+            d.variables.iter().filter(|v| wired(p, v)).map(|v| (v.kind, offset(v.kind, v.slot), v.start));
+        unnamed.extend(
+            wired_starts.chain(d.unnamed_starts().iter().map(|&(kind, slot, start)| (kind, offset(kind, slot), start))),
+        );
         let array_base = arrays.len();
         for a in &d.arrays {
             arrays.push(Array {
@@ -156,5 +210,5 @@ pub fn compose(
         arrays.push(a);
     }
     resolve_dependencies(&mut variables, &tokens, from, &|_| false);
-    ModelDescription::new(header, variables, arrays)
+    ModelDescription::new(header, variables, arrays, unnamed)
 }

@@ -1,7 +1,7 @@
 //! An interface declared once, as a list of entries (a scalar, one per joint, or a short vector),
 //! and crossed with what a model variant knows of its arm into the variables of a
-//! [`ModelDescription`]. The same walk over the entries gives, at compile time, the store slot of
-//! every variable (`Declaration::slot` is a `const fn`), so that a model reads its values through
+//! [`ModelDescription`]. The same walk over the entries gives, at compile time, the slot of every
+//! variable (`Declaration::slot` is a `const fn`), so that a model reads its values through
 //! constants and the code cannot name a variable that its declaration does not declare.
 
 use super::description::{Array, Causality, Dependencies, Header, Kind, ModelDescription, Variability, Variable};
@@ -268,54 +268,6 @@ impl Declaration {
         out
     }
 
-    /// The declared start of the slot-th variable of `kind`.
-    const fn start_of(&self, kind: Kind, slot: usize) -> f64 {
-        let mut first = 0;
-        let mut k = 0;
-        while k < self.entries.len() {
-            let e = &self.entries[k];
-            if self.includes(e) && e.kind as u8 == kind as u8 {
-                let size = self.size(e);
-                if slot < first + size {
-                    return nth(e.start, slot - first);
-                }
-                first += size;
-            }
-            k += 1;
-        }
-        panic!("slot beyond the declaration")
-    }
-
-    pub const fn real_starts<const N: usize>(&self) -> [f64; N] {
-        let mut out = [0.0; N];
-        let mut i = 0;
-        while i < N {
-            out[i] = self.start_of(Kind::Real, i);
-            i += 1;
-        }
-        out
-    }
-
-    pub const fn integer_starts<const N: usize>(&self) -> [i32; N] {
-        let mut out = [0; N];
-        let mut i = 0;
-        while i < N {
-            out[i] = self.start_of(Kind::Integer, i) as i32;
-            i += 1;
-        }
-        out
-    }
-
-    pub const fn boolean_starts<const N: usize>(&self) -> [bool; N] {
-        let mut out = [false; N];
-        let mut i = 0;
-        while i < N {
-            out[i] = self.start_of(Kind::Boolean, i) != 0.0;
-            i += 1;
-        }
-        out
-    }
-
     /// The variables (value references from 1, slots as [`Declaration::slot`] gives them), their
     /// FMI 3.0 arrays, and the dependency tokens of each, to be resolved with
     /// [`resolve_dependencies`].
@@ -399,7 +351,7 @@ impl Declaration {
         // A name of an entry that another variant has (a paper arm's mass) is no dependency here.
         let elsewhere = |token: &str| self.entries.iter().any(|e| e.base == token && !self.includes(e));
         resolve_dependencies(&mut variables, &tokens, 0, &elsewhere);
-        ModelDescription::new(header, variables, arrays)
+        ModelDescription::new(header, variables, arrays, Vec::new())
     }
 }
 

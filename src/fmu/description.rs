@@ -160,6 +160,9 @@ pub struct ModelDescription {
     /// Store slots of the Reals the model computes (outputs and calculated parameters), as runs
     /// of adjacent slots: checking them finite after a set is a scan of a few slices.
     computed_reals: Vec<std::ops::Range<usize>>,
+    /// Slots no variable names, with their start values: a composite's inputs that a wire feeds
+    /// inside it (crate::fmu::compose), which hold their part's start until the first exchange.
+    unnamed: Vec<(Kind, usize, f64)>,
 }
 
 /// The part of a description that the variables do not give.
@@ -172,9 +175,14 @@ pub struct Header {
 }
 
 impl ModelDescription {
-    /// A description of these variables (value references and slots assigned, arrays built),
-    /// not yet sealed with a GUID.
-    pub fn new(header: Header, variables: Vec<Variable>, arrays: Vec<Array>) -> ModelDescription {
+    /// A description of these variables (value references and slots assigned, arrays built) and
+    /// of the slots no variable names (`unnamed`: kind, slot, start), not yet sealed with a GUID.
+    pub fn new(
+        header: Header,
+        variables: Vec<Variable>,
+        arrays: Vec<Array>,
+        unnamed: Vec<(Kind, usize, f64)>,
+    ) -> ModelDescription {
         let largest = variables.iter().map(|v| v.value_reference).max().unwrap_or(0) as usize;
         let mut positions = vec![u32::MAX; largest + 1];
         for (k, v) in variables.iter().enumerate() {
@@ -202,6 +210,7 @@ impl ModelDescription {
             positions,
             access: Vec::new(),
             computed_reals,
+            unnamed,
         }
     }
 
@@ -227,7 +236,8 @@ impl ModelDescription {
     /// experiment start, stop, step · fixed internal step (flag + value) ·
     /// variables (count, then each: name, kind, causality, variability, min, max, start, unit,
     ///   description, slot, array (or u32::MAX), dependencies, initial dependencies,
-    ///   feeds-through) · arrays (count, then each: name, description, its elements)
+    ///   feeds-through) · arrays (count, then each: name, description, its elements) ·
+    /// unnamed slots (count, then each: kind, slot, start)
     /// ```
     /// Texts are a u32 byte count and the UTF-8 bytes, numbers their little-endian bits, enums a
     /// u8 in declaration order, dependencies the time flag and the sorted value references.
@@ -264,6 +274,12 @@ impl ModelDescription {
             out.count(a.elements.len());
             a.elements.iter().for_each(|&e| out.count(e));
         }
+        out.count(self.unnamed.len());
+        for &(kind, slot, start) in &self.unnamed {
+            out.byte(kind as u8);
+            out.count(slot);
+            out.number(start);
+        }
         bytes
     }
 
@@ -290,9 +306,16 @@ impl ModelDescription {
         &self.computed_reals
     }
 
-    /// How many store slots of `kind` the variables use.
+    /// How many store slots of `kind` the model has: its variables' and the unnamed ones.
     pub fn count(&self, kind: Kind) -> usize {
-        self.variables.iter().filter(|v| v.kind == kind).map(|v| v.slot + 1).max().unwrap_or(0)
+        let named = self.variables.iter().filter(|v| v.kind == kind).map(|v| v.slot);
+        let unnamed = self.unnamed.iter().filter(|u| u.0 == kind).map(|u| u.1);
+        named.chain(unnamed).map(|slot| slot + 1).max().unwrap_or(0)
+    }
+
+    /// The slots no variable names (kind, slot, start): the inputs a composite wires inside it.
+    pub fn unnamed_starts(&self) -> &[(Kind, usize, f64)] {
+        &self.unnamed
     }
 
     /// The unknowns of ModelStructure in Initialization Mode: outputs and calculated parameters.
@@ -393,16 +416,4 @@ impl Canonical<'_> {
         self.count(deps.knowns.len());
         deps.knowns.iter().for_each(|&k| self.count(k as usize));
     }
-}
-
-/// Typed slices of a model's value store, for the model-independent FMI layer.
-pub trait ValueStore: Clone + Send + 'static {
-    /// The interface these values belong to.
-    fn description(&self) -> &'static ModelDescription;
-    fn real(&self) -> &[f64];
-    fn real_mut(&mut self) -> &mut [f64];
-    fn integer(&self) -> &[i32];
-    fn integer_mut(&mut self) -> &mut [i32];
-    fn boolean(&self) -> &[bool];
-    fn boolean_mut(&mut self) -> &mut [bool];
 }

@@ -2,12 +2,13 @@
 //! FMI version. Values are checked here against the variable table; the model sees only values
 //! it accepted.
 
-use super::description::{Access, Causality, Kind, ModelDescription, ValueStore, Variability};
+use super::description::{Access, Causality, Kind, ModelDescription, Variability};
 use super::lifecycle::State;
 use super::logger::{Category, Logger};
 use super::model::{Exchange, Model, StepRefusal, StepWarning};
 pub use super::simulation::{check_value, Simulation};
 pub use super::status::{Failure, Outcome, Status};
+use super::store::Store;
 use crate::core::num::Num;
 use std::any::Any;
 use std::mem::MaybeUninit;
@@ -61,9 +62,12 @@ impl Dialect {
 pub struct Instance<M: Model> {
     pub logger: Logger,
     dialect: &'static Dialect,
+    description: &'static ModelDescription,
+    /// What the model is made from besides its values.
+    resources: M::Resources,
     pub sim: Simulation<M>,
     /// The start values, for a reset.
-    start: M::Store,
+    start: Store,
 }
 
 /// The type-erased face of an instance that the exported functions call.
@@ -99,10 +103,18 @@ pub trait Slave: Send {
 }
 
 impl<M: Model> Instance<M> {
-    /// An instance starting from the values `start`, or why they are no valid model (the start
-    /// values of every shipped description are: tests/fmi_conformance.rs instantiates each).
-    pub fn new(logger: Logger, dialect: &'static Dialect, start: M::Store) -> Result<Self, String> {
-        Ok(Instance { logger, dialect, sim: Simulation::instantiated(start.clone())?, start })
+    /// An instance of the model `description` describes, made from `resources`, starting from
+    /// the declared start values; or why they are no valid model (the start values of every
+    /// shipped description are: tests/fmi_conformance.rs instantiates each).
+    pub fn new(
+        logger: Logger,
+        dialect: &'static Dialect,
+        description: &'static ModelDescription,
+        resources: M::Resources,
+    ) -> Result<Self, String> {
+        let start = Store::start(description);
+        let sim = Simulation::instantiated(resources, start.clone())?;
+        Ok(Instance { logger, dialect, description, resources, sim, start })
     }
 
     /// What a get or set of `vr` with the `access` functions (Real, Integer or Boolean) needs of
@@ -110,7 +122,7 @@ impl<M: Model> Instance<M> {
     /// is a bounds check and a compare.
     #[inline]
     fn lookup_kind(&self, vr: u32, access: Kind) -> Result<Access, Failure> {
-        match self.sim.store.description().access(vr) {
+        match self.description.access(vr) {
             Some(a) if a.kind == access => Ok(*a),
             _ => Err(self.wrong_reference(vr, access)),
         }
@@ -119,7 +131,7 @@ impl<M: Model> Instance<M> {
     #[cold]
     #[inline(never)]
     fn wrong_reference(&self, vr: u32, access: Kind) -> Failure {
-        let d = self.sim.store.description();
+        let d = self.description;
         let Some(v) = d.variable(vr) else {
             return Failure::error(format!(
                 "unknown value reference {vr} (the model {} has no such variable)",
@@ -148,8 +160,8 @@ impl<M: Model> Instance<M> {
         if !sim.outputs_stale {
             return Ok(());
         }
-        sim.model.update_outputs(&mut sim.store, sim.time, &sim.exchange);
-        Self::outputs_finite(&sim.store)?;
+        sim.model.update_outputs(sim.store.values_mut(), sim.time, &sim.exchange);
+        Self::outputs_finite(self.description, &sim.store)?;
         sim.outputs_stale = false;
         Ok(())
     }
@@ -159,7 +171,7 @@ impl<M: Model> Instance<M> {
         refs: References,
         out: &mut dyn FnMut(T),
         access: Kind,
-        read: impl Fn(&M::Store, usize) -> T,
+        read: impl Fn(&Store, usize) -> T,
     ) -> Outcome {
         self.refresh_outputs()?;
         let mut outputs = false;
@@ -178,12 +190,13 @@ impl<M: Model> Instance<M> {
     /// set while Instantiated are checked here as a whole once more.
     fn start_model(&mut self) -> Result<(), Failure> {
         let sim = &mut self.sim;
-        let model = M::initial(&sim.store, sim.time).map_err(|why| Failure::error(format!("rejected: {why}")))?;
         let mut store = sim.store.clone();
+        let model = M::initial(self.resources, store.values_mut(), sim.time)
+            .map_err(|why| Failure::error(format!("rejected: {why}")))?;
         // What the master exchanged while initialising is not an exchange at a communication point.
         let exchange = Exchange::default();
-        model.update_outputs(&mut store, sim.time, &exchange);
-        Self::outputs_finite(&store)?;
+        model.update_outputs(store.values_mut(), sim.time, &exchange);
+        Self::outputs_finite(self.description, &store)?;
         sim.model = model;
         sim.store = store;
         sim.outputs_stale = false;
@@ -207,7 +220,7 @@ impl<M: Model> Instance<M> {
     #[cold]
     #[inline(never)]
     fn not_settable(&self, vr: u32, value: f64) -> Failure {
-        let v = self.sim.store.description().variable(vr).expect("looked up before");
+        let v = self.description.variable(vr).expect("looked up before");
         if v.causality.computed() {
             return Failure::error(format!(
                 "cannot set {} (value reference {}): it is computed by the FMU ({:?})",
@@ -228,21 +241,20 @@ impl<M: Model> Instance<M> {
 
     /// Refuses a store whose computed Reals (outputs, calculated parameters) overflowed; inputs
     /// and parameters are checked finite before they are stored.
-    fn outputs_finite(store: &M::Store) -> Result<(), Failure> {
-        let reals = store.real();
-        let d = store.description();
+    fn outputs_finite(d: &ModelDescription, store: &Store) -> Result<(), Failure> {
+        let reals = &store.real;
         // Without early exits, so that the scan vectorises: a step checks every output anyway.
         let finite = |run: &std::ops::Range<usize>| reals[run.clone()].iter().fold(true, |all, x| all & x.is_finite());
         if d.computed_reals().iter().fold(true, |all, run| all & finite(run)) {
             return Ok(());
         }
-        Err(Self::overflowed(store))
+        Err(Self::overflowed(d, store))
     }
 
     #[cold]
     #[inline(never)]
-    fn overflowed(store: &M::Store) -> Failure {
-        let (reals, d) = (store.real(), store.description());
+    fn overflowed(d: &ModelDescription, store: &Store) -> Failure {
+        let reals = &store.real;
         let v =
             d.variables.iter().find(|v| v.kind == Kind::Real && !reals[v.slot].is_finite()).expect("a non-finite Real");
         Failure::error(format!("rejected: with these values the output {} would be {}", v.name, Num(reals[v.slot])))
@@ -257,8 +269,8 @@ impl<M: Model> Instance<M> {
         pairs: Pairs<T>,
         access: Kind,
         as_f64: impl Fn(T) -> f64,
-        read: impl Fn(&M::Store, usize) -> T,
-        write: impl Fn(&mut M::Store, usize, T),
+        read: impl Fn(&Store, usize) -> T,
+        write: impl Fn(&mut Store, usize, T),
     ) -> Outcome {
         // What was written: slot, old value, and the pair itself (for the general path). Only
         // the first `n` entries are ever read: no need to initialise the rest on every call.
@@ -318,13 +330,13 @@ impl<M: Model> Instance<M> {
             return OK;
         }
         let sim = &mut self.sim;
-        sim.model.update_outputs(&mut sim.store, sim.time, &sim.exchange);
+        sim.model.update_outputs(sim.store.values_mut(), sim.time, &sim.exchange);
         sim.outputs_stale = false;
-        if let Err(failure) = Self::outputs_finite(&sim.store) {
+        if let Err(failure) = Self::outputs_finite(self.description, &sim.store) {
             // Then the outputs of the old inputs again (and the model's cache of them), so that
             // the refused call leaves nothing behind.
             undo(sim);
-            sim.model.update_outputs(&mut sim.store, sim.time, &sim.exchange);
+            sim.model.update_outputs(sim.store.values_mut(), sim.time, &sim.exchange);
             sim.outputs_stale = true;
             return Err(failure);
         }
@@ -338,8 +350,8 @@ impl<M: Model> Instance<M> {
         pairs: Pairs<T>,
         access: Kind,
         as_f64: impl Fn(T) -> f64,
-        read: impl Fn(&M::Store, usize) -> T,
-        write: impl Fn(&mut M::Store, usize, T),
+        read: impl Fn(&Store, usize) -> T,
+        write: impl Fn(&mut Store, usize, T),
     ) -> Outcome {
         if self.sim.state == State::StepComplete && pairs.len() <= IN_PLACE {
             return self.set_few(pairs, access, as_f64, read, write);
@@ -354,8 +366,8 @@ impl<M: Model> Instance<M> {
         pairs: &mut dyn Iterator<Item = (u32, T)>,
         access: Kind,
         as_f64: impl Fn(T) -> f64,
-        read: impl Fn(&M::Store, usize) -> T,
-        write: impl Fn(&mut M::Store, usize, T),
+        read: impl Fn(&Store, usize) -> T,
+        write: impl Fn(&mut Store, usize, T),
     ) -> Outcome {
         let mut tentative = self.sim.store.clone();
         let mut exchange = self.sim.exchange;
@@ -373,16 +385,18 @@ impl<M: Model> Instance<M> {
         }
         // Inputs cannot make a parameter set invalid; only parameter changes need the model's check.
         if retune && self.sim.state == State::Instantiated {
-            M::check(&tentative).map_err(|why| Failure::error(format!("rejected: {why}")))?;
+            M::check(self.resources, tentative.values()).map_err(|why| Failure::error(format!("rejected: {why}")))?;
         }
         let sim = &mut self.sim;
         let rejected = |why: String| Failure::error(format!("rejected: {why}"));
         let model = match sim.state {
             // Until initialisation ends, the initial state follows the values as they are set.
-            State::InitializationMode => Some(M::initial(&tentative, sim.time).map_err(rejected)?),
+            State::InitializationMode => {
+                Some(M::initial(self.resources, tentative.values_mut(), sim.time).map_err(rejected)?)
+            }
             State::StepComplete if retune => {
                 let mut model = sim.model.clone();
-                model.retune(&tentative).map_err(rejected)?;
+                model.retune(tentative.values()).map_err(rejected)?;
                 Some(model)
             }
             _ => None,
@@ -393,8 +407,8 @@ impl<M: Model> Instance<M> {
         let computed =
             (retune || feeds_through) && matches!(sim.state, State::InitializationMode | State::StepComplete);
         if computed {
-            model.as_ref().unwrap_or(&sim.model).update_outputs(&mut tentative, sim.time, &exchange);
-            Self::outputs_finite(&tentative)?;
+            model.as_ref().unwrap_or(&sim.model).update_outputs(tentative.values_mut(), sim.time, &exchange);
+            Self::outputs_finite(self.description, &tentative)?;
         }
         sim.store = tentative;
         sim.exchange = exchange;
@@ -420,7 +434,7 @@ impl<M: Model> Slave for Instance<M> {
         self.sim.state = state;
     }
     fn description(&self) -> &'static ModelDescription {
-        self.sim.store.description()
+        self.description
     }
     fn time(&self) -> f64 {
         self.sim.time
@@ -462,41 +476,29 @@ impl<M: Model> Slave for Instance<M> {
     }
 
     fn reset(&mut self) -> Outcome {
-        self.sim =
-            Simulation::instantiated(self.start.clone()).map_err(|why| Failure::error(format!("rejected: {why}")))?;
+        self.sim = Simulation::instantiated(self.resources, self.start.clone())
+            .map_err(|why| Failure::error(format!("rejected: {why}")))?;
         OK
     }
 
     fn get_real(&mut self, refs: References, out: &mut dyn FnMut(f64)) -> Outcome {
-        self.get(refs, out, Kind::Real, |s, slot| s.real()[slot])
+        self.get(refs, out, Kind::Real, |s, slot| s.real[slot])
     }
     fn get_integer(&mut self, refs: References, out: &mut dyn FnMut(i32)) -> Outcome {
-        self.get(refs, out, Kind::Integer, |s, slot| s.integer()[slot])
+        self.get(refs, out, Kind::Integer, |s, slot| s.integer[slot])
     }
     fn get_boolean(&mut self, refs: References, out: &mut dyn FnMut(bool)) -> Outcome {
-        self.get(refs, out, Kind::Boolean, |s, slot| s.boolean()[slot])
+        self.get(refs, out, Kind::Boolean, |s, slot| s.boolean[slot])
     }
     fn set_real(&mut self, pairs: Pairs<f64>) -> Outcome {
-        self.set(pairs, Kind::Real, |x| x, |s, slot| s.real()[slot], |s, slot, x| s.real_mut()[slot] = x)
+        self.set(pairs, Kind::Real, |x| x, |s, slot| s.real[slot], |s, slot, x| s.real[slot] = x)
     }
     fn set_integer(&mut self, pairs: Pairs<i32>) -> Outcome {
-        self.set(
-            pairs,
-            Kind::Integer,
-            |x| x as f64,
-            |s, slot| s.integer()[slot],
-            |s, slot, x| s.integer_mut()[slot] = x,
-        )
+        self.set(pairs, Kind::Integer, |x| x as f64, |s, slot| s.integer[slot], |s, slot, x| s.integer[slot] = x)
     }
     fn set_boolean(&mut self, pairs: Pairs<bool>) -> Outcome {
         // A Boolean has no range: as f64 it is only compared with its old value (changed or not).
-        self.set(
-            pairs,
-            Kind::Boolean,
-            |b| b as u8 as f64,
-            |s, slot| s.boolean()[slot],
-            |s, slot, b| s.boolean_mut()[slot] = b,
-        )
+        self.set(pairs, Kind::Boolean, |b| b as u8 as f64, |s, slot| s.boolean[slot], |s, slot, b| s.boolean[slot] = b)
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Outcome {
@@ -536,10 +538,14 @@ impl<M: Model> Slave for Instance<M> {
         // the master read, or would have read, at this point), and never with one that overflowed.
         self.refresh_outputs()?;
         let sim = &mut self.sim;
-        let warning = sim.model.do_step(&sim.store, t, h, &sim.exchange).map_err(|refusal| match refusal {
-            StepRefusal::Discard(why) => Failure::discard(why),
-            StepRefusal::Error(why) => Failure::error(why),
-        })?;
+        // The step may overwrite outputs (a composite's parts' outputs as it steps them): they are
+        // recomputed before the next read, whether the step succeeds or not.
+        sim.outputs_stale = true;
+        let warning =
+            sim.model.do_step(sim.store.values_mut(), t, h, &sim.exchange).map_err(|refusal| match refusal {
+                StepRefusal::Discard(why) => Failure::discard(why),
+                StepRefusal::Error(why) => Failure::error(why),
+            })?;
         sim.time = t + h;
         sim.outputs_stale = true;
         sim.exchange = Exchange::default();
@@ -566,11 +572,11 @@ impl<M: Model> Slave for Instance<M> {
         let sim = snapshot.downcast_ref::<Simulation<M>>().ok_or_else(|| {
             Failure::error(format!("the FMU state was not made by an {} instance", self.description().model_identifier))
         })?;
-        Ok(super::serialize::encode(sim))
+        Ok(super::serialize::encode(sim, self.description))
     }
 
     fn deserialize(&self, bytes: &[u8]) -> Result<Box<dyn Any + Send>, Failure> {
-        super::serialize::decode::<M>(bytes, &self.start)
+        super::serialize::decode::<M>(bytes, self.description, self.resources, &self.start)
             .map(|sim| Box::new(sim) as Box<dyn Any + Send>)
             .map_err(Failure::error)
     }

@@ -13,16 +13,18 @@
 //! ```
 
 use super::codec::{StateReader as Reader, StateWriter};
-use super::description::{Kind, ValueStore, Variable};
+use super::description::{Kind, ModelDescription, Variable};
 use super::lifecycle::State;
 use super::model::{Exchange, Model};
 use super::simulation::{check_value, Simulation};
+use super::store::Store;
 use crate::core::num::Num;
 
 const MAGIC: &[u8; 8] = b"FTCFMUS\0";
 pub const FORMAT_VERSION: u16 = 2;
 
-pub fn encode<M: Model>(sim: &Simulation<M>) -> Vec<u8> {
+/// The bytes of `sim`, an instance of the model `description` describes.
+pub fn encode<M: Model>(sim: &Simulation<M>, description: &ModelDescription) -> Vec<u8> {
     let mut payload = Vec::new();
     payload.extend((sim.state as u16).to_le_bytes());
     payload.extend(sim.time.to_le_bytes());
@@ -32,18 +34,18 @@ pub fn encode<M: Model>(sim: &Simulation<M>) -> Vec<u8> {
     let e = &sim.exchange;
     payload.push(e.inputs_set as u8 | (e.outputs_read as u8) << 1 | (e.inputs_changed_since_read as u8) << 2);
     let store = &sim.store;
-    payload.extend((store.real().len() as u32).to_le_bytes());
-    store.real().iter().for_each(|x| payload.extend(x.to_le_bytes()));
-    payload.extend((store.integer().len() as u32).to_le_bytes());
-    store.integer().iter().for_each(|x| payload.extend(x.to_le_bytes()));
-    payload.extend((store.boolean().len() as u32).to_le_bytes());
-    store.boolean().iter().for_each(|&x| payload.push(x as u8));
+    payload.extend((store.real.len() as u32).to_le_bytes());
+    store.real.iter().for_each(|x| payload.extend(x.to_le_bytes()));
+    payload.extend((store.integer.len() as u32).to_le_bytes());
+    store.integer.iter().for_each(|x| payload.extend(x.to_le_bytes()));
+    payload.extend((store.boolean.len() as u32).to_le_bytes());
+    store.boolean.iter().for_each(|&x| payload.push(x as u8));
     let mut dynamic = StateWriter::default();
     sim.model.save_state(&mut dynamic);
     payload.extend((dynamic.0.len() as u32).to_le_bytes());
     payload.extend(dynamic.0);
 
-    let guid = sim.store.description().guid.as_bytes();
+    let guid = description.guid.as_bytes();
     let mut out = Vec::with_capacity(payload.len() + guid.len() + 24);
     out.extend(MAGIC);
     out.extend(FORMAT_VERSION.to_le_bytes());
@@ -64,10 +66,14 @@ fn count(r: &mut Reader, expected: usize, what: &str) -> Result<(), String> {
     Ok(())
 }
 
-/// The simulation these bytes hold, for an instance whose start values are `start` (which say
-/// the model, its interface and the counts of its values).
-pub fn decode<M: Model>(bytes: &[u8], start: &M::Store) -> Result<Simulation<M>, String> {
-    let description = start.description();
+/// The simulation these bytes hold, for an instance of the model `description` describes, made
+/// from `resources`, whose start values are `start` (which give the counts of its values).
+pub fn decode<M: Model>(
+    bytes: &[u8],
+    description: &ModelDescription,
+    resources: M::Resources,
+    start: &Store,
+) -> Result<Simulation<M>, String> {
     if bytes.len() < MAGIC.len() + 4 || &bytes[..MAGIC.len()] != MAGIC {
         return Err("these bytes are not a serialized ftc-fmu state (bad magic)".into());
     }
@@ -120,16 +126,16 @@ pub fn decode<M: Model>(bytes: &[u8], start: &M::Store) -> Result<Simulation<M>,
     let exchange =
         Exchange { inputs_set: bits & 1 != 0, outputs_read: bits & 2 != 0, inputs_changed_since_read: bits & 4 != 0 };
     let mut store = start.clone();
-    count(&mut r, store.real().len(), "Real values")?;
-    for x in store.real_mut() {
+    count(&mut r, store.real.len(), "Real values")?;
+    for x in store.real.iter_mut() {
         *x = r.f64("the Real values")?;
     }
-    count(&mut r, store.integer().len(), "Integer values")?;
-    for x in store.integer_mut() {
+    count(&mut r, store.integer.len(), "Integer values")?;
+    for x in store.integer.iter_mut() {
         *x = r.i32("the Integer values")?;
     }
-    count(&mut r, store.boolean().len(), "Boolean values")?;
-    for x in store.boolean_mut() {
+    count(&mut r, store.boolean.len(), "Boolean values")?;
+    for x in store.boolean.iter_mut() {
         *x = r.u8("the Boolean values")? != 0;
     }
     let dynamic_len = r.u32("the dynamic state length")? as usize;
@@ -152,8 +158,8 @@ pub fn decode<M: Model>(bytes: &[u8], start: &M::Store) -> Result<Simulation<M>,
     // Every value as strictly as a set of it: finite, in its declared range, a valid selector.
     for v in &description.variables {
         let value = match v.kind {
-            Kind::Real => store.real()[v.slot],
-            Kind::Integer => store.integer()[v.slot] as f64,
+            Kind::Real => store.real[v.slot],
+            Kind::Integer => store.integer[v.slot] as f64,
             Kind::Boolean => continue,
         };
         if !v.causality.computed() {
@@ -161,9 +167,10 @@ pub fn decode<M: Model>(bytes: &[u8], start: &M::Store) -> Result<Simulation<M>,
                 .map_err(|why| format!("the serialized FMU state holds a value this model rejects: {why}"))?;
         }
     }
-    M::check(&store).map_err(|why| format!("the serialized FMU state holds values this model rejects: {why}"))?;
+    M::check(resources, store.values())
+        .map_err(|why| format!("the serialized FMU state holds values this model rejects: {why}"))?;
     let mut dynamic = Reader { bytes: dynamic };
-    let model = M::restore_state(&store, time, &mut dynamic)
+    let model = M::restore_state(resources, store.values(), time, &mut dynamic)
         .map_err(|why| format!("the serialized FMU state is invalid: {why}"))?;
     if !dynamic.bytes.is_empty() {
         return Err("the serialized FMU state has unexpected bytes in its dynamic state".into());
@@ -173,13 +180,13 @@ pub fn decode<M: Model>(bytes: &[u8], start: &M::Store) -> Result<Simulation<M>,
     // after an error) the stored outputs mean nothing; every read recomputes and checks them.
     if matches!(state, State::InitializationMode | State::StepComplete) && !outputs_stale {
         let mut outputs = store.clone();
-        model.update_outputs(&mut outputs, time, &exchange);
+        model.update_outputs(outputs.values_mut(), time, &exchange);
         let computed = |v: &&Variable| v.kind == Kind::Real && v.causality.computed();
-        if let Some(v) = description.variables.iter().filter(computed).find(|v| !outputs.real()[v.slot].is_finite()) {
+        if let Some(v) = description.variables.iter().filter(computed).find(|v| !outputs.real[v.slot].is_finite()) {
             return Err(format!(
                 "the serialized FMU state is rejected: with its values the output {} would be {}",
                 v.name,
-                Num(outputs.real()[v.slot])
+                Num(outputs.real[v.slot])
             ));
         }
     }

@@ -4,6 +4,7 @@
 use super::description::{Kind, Variable};
 use super::lifecycle::State;
 use super::model::{Exchange, Model};
+use super::store::Store;
 use crate::core::num::Num;
 
 /// Why `value` is not a value `v` can hold (finite, inside its declared range): the same check
@@ -31,7 +32,7 @@ pub fn check_value(v: &Variable, value: f64) -> Result<(), String> {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Simulation<M: Model> {
     pub state: State,
-    pub store: M::Store,
+    pub store: Store,
     pub model: M,
     pub time: f64,
     pub stop_time: Option<f64>,
@@ -42,9 +43,9 @@ pub struct Simulation<M: Model> {
 }
 
 impl<M: Model> Simulation<M> {
-    /// A new instance holding the start values `store`; None if they are no valid model.
-    pub fn instantiated(store: M::Store) -> Result<Self, String> {
-        let model = M::initial(&store, 0.0)?;
+    /// A new instance holding the start values `store`, or why they are no valid model.
+    pub fn instantiated(resources: M::Resources, mut store: Store) -> Result<Self, String> {
+        let model = M::initial(resources, store.values_mut(), 0.0)?;
         Ok(Simulation {
             state: State::Instantiated,
             model,

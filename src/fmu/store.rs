@@ -1,71 +1,91 @@
-//! The value store of a model whose interface is fixed at compile time: arrays sized by its
-//! declaration, read and written through the slot constants the declaration gives.
+//! The values of an instance's variables, and the views a model reads and writes them through.
+//!
+//! An instance owns one [`Store`]: per kind (Real, Integer, Boolean) a slice of slots, each
+//! variable at the slot its description gives. A model never sees the store, only a view of it:
+//! [`Values`] (read) or [`ValuesMut`] (read and write), three slices it indexes with the slot
+//! constants of its declaration. A composite hands each part the sub-slices its layout gives the
+//! part (crate::fmu::compose::Layout), so a part reads and writes the composite's own store.
 
-use super::description::{ModelDescription, ValueStore};
+use super::description::{Kind, ModelDescription};
 
+/// An instance's values, a slot per variable (and per input a composite wires inside it).
 #[derive(Debug, Clone, PartialEq)]
-pub struct FixedStore<const R: usize, const I: usize, const B: usize> {
-    pub real: [f64; R],
-    pub integer: [i32; I],
-    pub boolean: [bool; B],
-    description: &'static ModelDescription,
+pub struct Store {
+    pub real: Vec<f64>,
+    pub integer: Vec<i32>,
+    pub boolean: Vec<bool>,
 }
 
-impl<const R: usize, const I: usize, const B: usize> FixedStore<R, I, B> {
-    pub fn new(description: &'static ModelDescription, real: [f64; R], integer: [i32; I], boolean: [bool; B]) -> Self {
-        FixedStore { real, integer, boolean, description }
-    }
-}
-
-impl<const R: usize, const I: usize, const B: usize> ValueStore for FixedStore<R, I, B> {
-    fn description(&self) -> &'static ModelDescription {
-        self.description
-    }
-    fn real(&self) -> &[f64] {
-        &self.real
-    }
-    fn real_mut(&mut self) -> &mut [f64] {
-        &mut self.real
-    }
-    fn integer(&self) -> &[i32] {
-        &self.integer
-    }
-    fn integer_mut(&mut self) -> &mut [i32] {
-        &mut self.integer
-    }
-    fn boolean(&self) -> &[bool] {
-        &self.boolean
-    }
-    fn boolean_mut(&mut self) -> &mut [bool] {
-        &mut self.boolean
-    }
-}
-
-/// The store type, its start values and its description's lazy static for a fixed declaration:
-/// `fixed_model!(Store, start, DESCRIPTION, DECLARATION, header, facts)`.
-#[macro_export]
-macro_rules! fixed_model {
-    ($store:ident, $start:ident, $description:ident, $declaration:expr, $header:expr, $facts:expr) => {
-        pub type $store = $crate::fmu::store::FixedStore<
-            { $declaration.count($crate::fmu::description::Kind::Real) },
-            { $declaration.count($crate::fmu::description::Kind::Integer) },
-            { $declaration.count($crate::fmu::description::Kind::Boolean) },
-        >;
-
-        /// The interface, built and sealed once per process.
-        pub static $description: std::sync::LazyLock<$crate::fmu::description::ModelDescription> =
-            std::sync::LazyLock::new(|| {
-                $declaration.describe($header, $facts).seal(&[]).expect("a shipped declaration passes its checks")
-            });
-
-        /// The declared start values.
-        pub fn $start() -> $store {
-            $crate::fmu::store::FixedStore::new(
-                &$description,
-                $declaration.real_starts(),
-                $declaration.integer_starts(),
-                $declaration.boolean_starts(),
-            )
+impl Store {
+    /// The declared start values of `d`'s variables, each at its slot; a computed variable
+    /// (which has no start) holds 0 until the model computes it.
+    pub fn start(d: &ModelDescription) -> Store {
+        let mut store = Store {
+            real: vec![0.0; d.count(Kind::Real)],
+            integer: vec![0; d.count(Kind::Integer)],
+            boolean: vec![false; d.count(Kind::Boolean)],
+        };
+        let starts = d.variables.iter().map(|v| (v.kind, v.slot, v.start));
+        for (kind, slot, start) in starts.chain(d.unnamed_starts().iter().copied()) {
+            match kind {
+                Kind::Real => store.real[slot] = start,
+                Kind::Integer => store.integer[slot] = start as i32,
+                Kind::Boolean => store.boolean[slot] = start != 0.0,
+            }
         }
-    };
+        store
+    }
+
+    pub fn values(&self) -> Values<'_> {
+        Values { real: &self.real, integer: &self.integer, boolean: &self.boolean }
+    }
+
+    pub fn values_mut(&mut self) -> ValuesMut<'_> {
+        ValuesMut { real: &mut self.real, integer: &mut self.integer, boolean: &mut self.boolean }
+    }
+}
+
+/// A model's values, to read: its slots of each kind.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Values<'a> {
+    pub real: &'a [f64],
+    pub integer: &'a [i32],
+    pub boolean: &'a [bool],
+}
+
+/// A model's values, to read and write: its slots of each kind.
+#[derive(Debug, Default)]
+pub struct ValuesMut<'a> {
+    pub real: &'a mut [f64],
+    pub integer: &'a mut [i32],
+    pub boolean: &'a mut [bool],
+}
+
+impl<'a> Values<'a> {
+    /// The first `counts` slots of each kind (Real, Integer, Boolean), and the rest.
+    pub fn split_at(self, [r, i, b]: [usize; 3]) -> (Values<'a>, Values<'a>) {
+        let ((r0, r1), (i0, i1), (b0, b1)) =
+            (self.real.split_at(r), self.integer.split_at(i), self.boolean.split_at(b));
+        (Values { real: r0, integer: i0, boolean: b0 }, Values { real: r1, integer: i1, boolean: b1 })
+    }
+}
+
+impl<'a> ValuesMut<'a> {
+    /// The same values, to read.
+    pub fn as_values(&self) -> Values<'_> {
+        Values { real: self.real, integer: self.integer, boolean: self.boolean }
+    }
+
+    /// A shorter-lived view of the same values, to hand to a call and use again after it.
+    pub fn reborrow(&mut self) -> ValuesMut<'_> {
+        ValuesMut { real: self.real, integer: self.integer, boolean: self.boolean }
+    }
+
+    /// The first `counts` slots of each kind (Real, Integer, Boolean), and the rest.
+    pub fn split_at(self, [r, i, b]: [usize; 3]) -> (ValuesMut<'a>, ValuesMut<'a>) {
+        let (r0, r1) = self.real.split_at_mut(r);
+        let (i0, i1) = self.integer.split_at_mut(i);
+        let (b0, b1) = self.boolean.split_at_mut(b);
+        (ValuesMut { real: r0, integer: i0, boolean: b0 }, ValuesMut { real: r1, integer: i1, boolean: b1 })
+    }
 }

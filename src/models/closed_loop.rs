@@ -5,24 +5,23 @@
 //!
 //! [`ClosedLoop`] is that loop for any controller and plant of N joints built from the shared
 //! declarations: the paper's ArmClosedLoop FMU here ([`PaperWiring`]), a robot's
-//! `<NAME>ClosedLoop` in robot.rs. Its store is the parts' stores one after the other, then the
-//! monitor's variables (fmu/compose.rs); the parts read their slices of it with their own slot
-//! constants.
+//! `<NAME>ClosedLoop` in robot.rs. Its values are laid out by [`layout`] (the controller's slots,
+//! the plant's, then the monitor's): the description is composed by it (fmu/compose.rs) and the
+//! parts get their views of the loop's values by it, read and written with their own slot
+//! constants; nothing is copied between the loop and its parts.
 
 use super::controller::{self as c, NominalArm, SampledController};
 use super::declaration::{CONTROLLER, PLANT};
 use super::entry::ModelEntry;
-use super::joints::read;
+use super::joints::{read, write};
 use super::plant::{self as p, SimulatedArm, TrueArm};
 use crate::core::monitor::{Monitor, MonitorSettings};
 use crate::fmu::codec::{StateReader, StateWriter};
-use crate::fmu::compose::{compose, offsets, Part, Wire};
+use crate::fmu::compose::{compose, Layout, Part, Wire};
 use crate::fmu::declaration::{Declaration, Entry, NoFacts, ALL_VARIANTS};
-use crate::fmu::description::{Experiment, Header, ModelDescription, ValueStore};
-use crate::fmu::model::FixedModel;
-use crate::fmu::model::{Exchange, Model, StepRefusal, StepWarning};
-use crate::fmu::store::FixedStore;
-use std::cell::RefCell;
+use crate::fmu::description::{Experiment, Header, ModelDescription};
+use crate::fmu::model::{Exchange, FixedModel, Model, StepRefusal, StepWarning};
+use crate::fmu::store::{Values, ValuesMut};
 use std::fmt::Debug;
 use std::sync::LazyLock;
 
@@ -78,24 +77,26 @@ pub fn parts<'d>(controller: &'d ModelDescription, plant: &'d ModelDescription) 
 pub const WIRES: [Wire; 2] =
     [Wire { from: 1, output: "q", to: 0, input: "q" }, Wire { from: 0, output: "tau", to: 1, input: "tau" }];
 
-/// What a closed loop of N joints is made of: the controller's nominal arm, the plant's true arm,
-/// and the loop's store.
+/// Where a loop's values sit: the controller's slots, then the plant's, then the monitor's. The
+/// one statement of that order, for the description (compose) and the model (its parts' views).
+pub const fn layout(controller: &Declaration, plant: &Declaration) -> Layout<2> {
+    Layout::new([controller.counts(), plant.counts()])
+}
+
+/// What a closed loop of N joints is made of: the controller's nominal arm and the plant's true
+/// arm.
 pub trait Wiring<const N: usize>: Debug + Clone + PartialEq + Send + 'static {
     type Controller: NominalArm<N>;
     type Plant: TrueArm<N>;
-    type Store: ValueStore + Debug + PartialEq;
-    /// Stores for the parts of a loop whose values are `store`, of their parts' shapes; what they
-    /// hold is overwritten from `store` before every use.
-    fn part_stores(store: &Self::Store) -> (ControllerStore<N, Self>, PlantStore<N, Self>);
 }
 
-pub type ControllerStore<const N: usize, W> = <<W as Wiring<N>>::Controller as NominalArm<N>>::Store;
-pub type PlantStore<const N: usize, W> = <<W as Wiring<N>>::Plant as TrueArm<N>>::Store;
 type Controller<const N: usize, W> = SampledController<N, <W as Wiring<N>>::Controller>;
 type Plant<const N: usize, W> = SimulatedArm<N, <W as Wiring<N>>::Plant>;
+type Resources<const N: usize, W> =
+    (<<W as Wiring<N>>::Controller as NominalArm<N>>::Resources, <<W as Wiring<N>>::Plant as TrueArm<N>>::Resources);
 
-/// Where the loop finds what it wires and records: the parts' slots (in their own stores), the
-/// parts' extents in the loop's store, and the slots of its own variables there.
+/// Where the loop finds what it wires and records: the parts' slots (in their own views) and its
+/// own variables' (in its own).
 #[derive(Debug, Clone, Copy)]
 struct Slots<const N: usize> {
     controller_q: [usize; N],
@@ -108,10 +109,6 @@ struct Slots<const N: usize> {
     fault: usize,
     incipient_tf: [usize; N],
     abrupt_tf: [usize; N],
-    /// Slots per kind (Real, Integer, Boolean) of each part: the controller's come first in the
-    /// loop's store, the plant's next, then the loop's own.
-    controller_counts: [usize; 3],
-    plant_counts: [usize; 3],
     start: usize,
     recovery_bound: usize,
     divergence_bound: usize,
@@ -123,21 +120,8 @@ struct Slots<const N: usize> {
     diverged: usize,
 }
 
-/// `slots`, each moved by `by`.
-const fn offset<const N: usize>(mut slots: [usize; N], by: usize) -> [usize; N] {
-    let mut i = 0;
-    while i < N {
-        slots[i] += by;
-        i += 1;
-    }
-    slots
-}
-
 impl<const N: usize> Slots<N> {
-    const fn of(controller: &Declaration, plant: &Declaration) -> Self {
-        let (cc, pc) = (controller.counts(), plant.counts());
-        let own = monitor(N);
-        let first = [cc[0] + pc[0], cc[1] + pc[1], cc[2] + pc[2]];
+    const fn of(controller: &Declaration, plant: &Declaration, own: &Declaration) -> Self {
         Slots {
             controller_q: controller.slots("q"),
             controller_tau: controller.slots("tau"),
@@ -149,17 +133,15 @@ impl<const N: usize> Slots<N> {
             fault: plant.slot("fault", 0),
             incipient_tf: plant.slots("incipient.Tf"),
             abrupt_tf: plant.slots("abrupt.Tf"),
-            controller_counts: cc,
-            plant_counts: pc,
-            start: first[0] + own.slot("monitor.start", 0),
-            recovery_bound: first[0] + own.slot("monitor.recovery_bound", 0),
-            divergence_bound: first[0] + own.slot("monitor.divergence_bound", 0),
-            rmse: offset(own.slots("monitor.rmse"), first[0]),
-            max_error: offset(own.slots("monitor.max_error"), first[0]),
-            peak_torque: offset(own.slots("monitor.peak_torque"), first[0]),
-            torque_noise: offset(own.slots("monitor.torque_noise"), first[0]),
-            recovery_time: offset(own.slots("monitor.recovery_time"), first[0]),
-            diverged: first[2] + own.slot("monitor.diverged", 0),
+            start: own.slot("monitor.start", 0),
+            recovery_bound: own.slot("monitor.recovery_bound", 0),
+            divergence_bound: own.slot("monitor.divergence_bound", 0),
+            rmse: own.slots("monitor.rmse"),
+            max_error: own.slots("monitor.max_error"),
+            peak_torque: own.slots("monitor.peak_torque"),
+            torque_noise: own.slots("monitor.torque_noise"),
+            recovery_time: own.slots("monitor.recovery_time"),
+            diverged: own.slot("monitor.diverged", 0),
         }
     }
 }
@@ -174,9 +156,6 @@ pub struct ClosedLoop<const N: usize, W: Wiring<N>> {
     controller: Controller<N, W>,
     plant: Plant<N, W>,
     monitor: Monitor<N>,
-    /// The parts' stores, refilled from the loop's store at every use: kept so that no call
-    /// makes new ones (a robot's are on the heap), never state of their own.
-    parts: RefCell<(ControllerStore<N, W>, PlantStore<N, W>)>,
 }
 
 fn part_error(part: &str) -> impl Fn(String) -> String + '_ {
@@ -191,46 +170,23 @@ fn prefixed(part: &str, refusal: StepRefusal) -> StepRefusal {
 }
 
 impl<const N: usize, W: Wiring<N>> ClosedLoop<N, W> {
-    const SLOTS: Slots<N> = Slots::of(
-        &Declaration { entries: CONTROLLER, variant: <W::Controller as NominalArm<N>>::VARIANT, joints: N },
-        &Declaration { entries: PLANT, variant: <W::Plant as TrueArm<N>>::VARIANT, joints: N },
-    );
-
-    /// Copies the parts' values out of the loop's store (each part's slots are a range of it).
-    fn split_into(store: &W::Store, controller: &mut ControllerStore<N, W>, plant: &mut PlantStore<N, W>) {
-        let ([cr, ci, cb], [pr, pi, pb]) = (Self::SLOTS.controller_counts, Self::SLOTS.plant_counts);
-        controller.real_mut().copy_from_slice(&store.real()[..cr]);
-        plant.real_mut().copy_from_slice(&store.real()[cr..cr + pr]);
-        controller.integer_mut().copy_from_slice(&store.integer()[..ci]);
-        plant.integer_mut().copy_from_slice(&store.integer()[ci..ci + pi]);
-        controller.boolean_mut().copy_from_slice(&store.boolean()[..cb]);
-        plant.boolean_mut().copy_from_slice(&store.boolean()[cb..cb + pb]);
-    }
-
-    /// The parts' stores of a loop with these values, filled.
-    fn split(store: &W::Store) -> (ControllerStore<N, W>, PlantStore<N, W>) {
-        let (mut controller, mut plant) = W::part_stores(store);
-        Self::split_into(store, &mut controller, &mut plant);
-        (controller, plant)
-    }
-
-    /// The Reals of the parts' stores (their outputs) back into the loop's store.
-    fn gather(store: &mut W::Store, controller: &ControllerStore<N, W>, plant: &PlantStore<N, W>) {
-        let (cr, pr) = (Self::SLOTS.controller_counts[0], Self::SLOTS.plant_counts[0]);
-        store.real_mut()[..cr].copy_from_slice(controller.real());
-        store.real_mut()[cr..cr + pr].copy_from_slice(plant.real());
-    }
+    const CONTROLLER: Declaration =
+        Declaration { entries: CONTROLLER, variant: <W::Controller as NominalArm<N>>::VARIANT, joints: N };
+    const PLANT: Declaration = Declaration { entries: PLANT, variant: <W::Plant as TrueArm<N>>::VARIANT, joints: N };
+    /// Where the parts' values and the monitor's sit in the loop's.
+    pub const LAYOUT: Layout<2> = layout(&Self::CONTROLLER, &Self::PLANT);
+    const SLOTS: Slots<N> = Slots::of(&Self::CONTROLLER, &Self::PLANT, &monitor(N));
 
     /// The monitor's settings: its parameters, and the onset of the plant's active fault.
-    fn monitor_settings(store: &W::Store, plant: &PlantStore<N, W>) -> Result<MonitorSettings, String> {
+    fn monitor_settings(own: Values, plant: Values) -> Result<MonitorSettings, String> {
         let s = &Self::SLOTS;
-        let onset = |slots: &[usize; N]| read(plant.real(), slots).min();
-        let fault_onset = match plant.integer()[s.fault] {
+        let onset = |slots: &[usize; N]| read(plant.real, slots).min();
+        let fault_onset = match plant.integer[s.fault] {
             1 => onset(&s.incipient_tf),
             2 => onset(&s.abrupt_tf),
             _ => f64::INFINITY,
         };
-        let r = store.real();
+        let r = own.real;
         let settings = MonitorSettings {
             start: r[s.start],
             recovery_bound: r[s.recovery_bound],
@@ -244,94 +200,78 @@ impl<const N: usize, W: Wiring<N>> ClosedLoop<N, W> {
     }
 
     /// One sample for the monitor at a tick, from the parts' outputs there; each tick once.
-    fn record(
-        monitor: &mut Monitor<N>,
-        controller: &Controller<N, W>,
-        cs: &ControllerStore<N, W>,
-        ps: &PlantStore<N, W>,
-        t: f64,
-    ) {
+    fn record(monitor: &mut Monitor<N>, controller: &Controller<N, W>, [cv, pv]: &[ValuesMut; 2], t: f64) {
         if monitor.recorded != controller.clock().ticks {
             return;
         }
         let s = &Self::SLOTS;
-        let error = read(ps.real(), &s.plant_q_true) - read(cs.real(), &s.controller_q_des);
-        monitor.record(t, &error, &read(cs.real(), &s.controller_tau));
+        let error = read(pv.real, &s.plant_q_true) - read(cv.real, &s.controller_q_des);
+        monitor.record(t, &error, &read(cv.real, &s.controller_tau));
     }
 
     /// The loop's exchange at a tick at `time`: the plant's q to the controller, the
     /// controller's tau to the plant, each part's outputs computed on the way.
-    fn exchange(
-        controller: &Controller<N, W>,
-        plant: &Plant<N, W>,
-        cs: &mut ControllerStore<N, W>,
-        ps: &mut PlantStore<N, W>,
-        time: f64,
-    ) {
+    fn exchange(controller: &Controller<N, W>, plant: &Plant<N, W>, [cv, pv]: &mut [ValuesMut; 2], time: f64) {
         let s = &Self::SLOTS;
-        plant.update_outputs(ps, time, &Exchange::default());
+        plant.update_outputs(pv.reborrow(), time, &Exchange::default());
         for (&to, &from) in s.controller_q.iter().zip(&s.plant_q) {
-            cs.real_mut()[to] = ps.real()[from];
+            cv.real[to] = pv.real[from];
         }
-        controller.update_outputs(cs, time, &GAUSS_SEIDEL);
+        controller.update_outputs(cv.reborrow(), time, &GAUSS_SEIDEL);
         for (&to, &from) in s.plant_tau.iter().zip(&s.controller_tau) {
-            ps.real_mut()[to] = cs.real()[from];
+            pv.real[to] = cv.real[from];
         }
     }
 }
 
 impl<const N: usize, W: Wiring<N>> Model for ClosedLoop<N, W> {
-    type Store = W::Store;
+    type Resources = Resources<N, W>;
 
-    fn check(store: &W::Store) -> Result<(), String> {
-        let (cs, ps) = Self::split(store);
-        Controller::<N, W>::check(&cs).map_err(part_error("controller"))?;
-        Plant::<N, W>::check(&ps).map_err(part_error("plant"))?;
-        if cs.integer()[Self::SLOTS.input_delay] != 0 {
+    fn check((cr, pr): Self::Resources, values: Values) -> Result<(), String> {
+        let ([cv, pv], own) = Self::LAYOUT.split(values);
+        Controller::<N, W>::check(cr, cv).map_err(part_error("controller"))?;
+        Plant::<N, W>::check(pr, pv).map_err(part_error("plant"))?;
+        if cv.integer[Self::SLOTS.input_delay] != 0 {
             return Err(
                 "controller.input_delay must be 0 here: inside the closed loop the plant receives each torque at the \
                         tick it is computed, so there is no delay to compensate"
                     .into(),
             );
         }
-        Self::monitor_settings(store, &ps).map(|_| ())
+        Self::monitor_settings(own, pv).map(|_| ())
     }
 
-    fn initial(store: &W::Store, time: f64) -> Result<Self, String> {
-        let (mut cs, mut ps) = Self::split(store);
-        let plant = Plant::<N, W>::initial(&ps, time).map_err(part_error("plant"))?;
+    fn initial((cr, pr): Self::Resources, values: ValuesMut, time: f64) -> Result<Self, String> {
+        let ([mut cv, mut pv], own) = Self::LAYOUT.split_mut(values);
+        let plant = Plant::<N, W>::initial(pr, pv.reborrow(), time).map_err(part_error("plant"))?;
         // The controller starts from the plant's first reading (x̂1(0) = q(0)).
-        plant.update_outputs(&mut ps, time, &Exchange::default());
+        plant.update_outputs(pv.reborrow(), time, &Exchange::default());
         let s = &Self::SLOTS;
         for (&to, &from) in s.controller_q.iter().zip(&s.plant_q) {
-            cs.real_mut()[to] = ps.real()[from];
+            cv.real[to] = pv.real[from];
         }
-        let controller = Controller::<N, W>::initial(&cs, time).map_err(part_error("controller"))?;
-        let monitor = Monitor::new(Self::monitor_settings(store, &ps)?);
-        Ok(ClosedLoop { controller, plant, monitor, parts: RefCell::new((cs, ps)) })
+        let controller = Controller::<N, W>::initial(cr, cv.reborrow(), time).map_err(part_error("controller"))?;
+        let monitor = Monitor::new(Self::monitor_settings(own.as_values(), pv.as_values())?);
+        Ok(ClosedLoop { controller, plant, monitor })
     }
 
-    fn retune(&mut self, store: &W::Store) -> Result<(), String> {
-        let (cs, ps) = self.parts.get_mut();
-        Self::split_into(store, cs, ps);
+    fn retune(&mut self, values: Values) -> Result<(), String> {
+        let ([cv, pv], _) = Self::LAYOUT.split(values);
         let (mut controller, mut plant) = (self.controller.clone(), self.plant.clone());
-        controller.retune(cs).map_err(part_error("controller"))?;
-        plant.retune(ps).map_err(part_error("plant"))?;
+        controller.retune(cv).map_err(part_error("controller"))?;
+        plant.retune(pv).map_err(part_error("plant"))?;
         (self.controller, self.plant) = (controller, plant);
         Ok(())
     }
 
-    fn update_outputs(&self, store: &mut W::Store, time: f64, _: &Exchange) {
-        let mut parts = self.parts.borrow_mut();
-        let (cs, ps) = &mut *parts;
-        Self::split_into(store, cs, ps);
-        Self::exchange(&self.controller, &self.plant, cs, ps, time);
-        Self::gather(store, cs, ps);
+    fn update_outputs(&self, values: ValuesMut, time: f64, _: &Exchange) {
+        let (mut parts, own) = Self::LAYOUT.split_mut(values);
+        Self::exchange(&self.controller, &self.plant, &mut parts, time);
         // The sample of this point counts as the master sees it now (inputs and tunings set
         // here included); the step from here records it for good.
         let mut monitor = self.monitor;
         if self.controller.clock().due_at(time) {
-            Self::record(&mut monitor, &self.controller, cs, ps, time);
+            Self::record(&mut monitor, &self.controller, &parts, time);
         }
         let m = monitor.metrics();
         let s = &Self::SLOTS;
@@ -343,14 +283,14 @@ impl<const N: usize, W: Wiring<N>> Model for ClosedLoop<N, W> {
             (&s.recovery_time, m.recovery_time),
         ];
         for (slots, value) in outputs {
-            super::joints::write(store.real_mut(), slots, &value);
+            write(own.real, slots, &value);
         }
-        store.boolean_mut()[s.diverged] = m.diverged;
+        own.boolean[s.diverged] = m.diverged;
     }
 
     fn do_step(
         &mut self,
-        store: &W::Store,
+        values: ValuesMut,
         time: f64,
         h: f64,
         _: &Exchange,
@@ -365,8 +305,7 @@ impl<const N: usize, W: Wiring<N>> Model for ClosedLoop<N, W> {
         c::ticks_within_cap(&clock, time, h, most).map_err(|r| prefixed("controller", r))?;
         let (mut controller, mut plant) = (self.controller.clone(), self.plant.clone());
         let mut monitor = self.monitor;
-        let (cs, ps) = self.parts.get_mut();
-        Self::split_into(store, cs, ps);
+        let (mut parts, _) = Self::LAYOUT.split_mut(values);
         let end = time + h;
         let mut t = time;
         // Tick to tick, exactly the two-FMU loop at the sample period (tick instants counted as
@@ -391,21 +330,21 @@ impl<const N: usize, W: Wiring<N>> Model for ClosedLoop<N, W> {
             } else {
                 boundary - t
             };
-            Self::exchange(&controller, &plant, cs, ps, t);
+            Self::exchange(&controller, &plant, &mut parts, t);
             if on_tick {
-                Self::record(&mut monitor, &controller, cs, ps, t);
+                Self::record(&mut monitor, &controller, &parts, t);
             }
+            let [cv, pv] = &mut parts;
             // The controller's warnings speak of a master's exchange; inside the loop there is
             // none (each torque reaches the plant at its tick, no delay is possible).
-            controller.do_step(cs, t, piece, &GAUSS_SEIDEL).map_err(|r| prefixed("controller", r))?;
+            controller.do_step(cv.reborrow(), t, piece, &GAUSS_SEIDEL).map_err(|r| prefixed("controller", r))?;
             // The sensor samples at the ticks; a piece that ends between them keeps its reading.
-            plant.integrate(ps, t, piece, last && !ends_on_it).map_err(|r| prefixed("plant", r))?;
+            plant.integrate(pv.as_values(), t, piece, last && !ends_on_it).map_err(|r| prefixed("plant", r))?;
             if last {
                 break;
             }
             t = boundary;
         }
-        Self::exchange(&controller, &plant, cs, ps, end);
         (self.controller, self.plant, self.monitor) = (controller, plant, monitor);
         Ok(None)
     }
@@ -416,34 +355,37 @@ impl<const N: usize, W: Wiring<N>> Model for ClosedLoop<N, W> {
         self.monitor.save(&mut |x| out.f64(x));
     }
 
-    fn restore_state(store: &W::Store, time: f64, input: &mut StateReader) -> Result<Self, String> {
-        let (cs, ps) = Self::split(store);
-        let controller = Controller::<N, W>::restore_state(&cs, time, input).map_err(part_error("controller"))?;
-        let plant = Plant::<N, W>::restore_state(&ps, time, input).map_err(part_error("plant"))?;
+    fn restore_state(
+        (cr, pr): Self::Resources,
+        values: Values,
+        time: f64,
+        input: &mut StateReader,
+    ) -> Result<Self, String> {
+        let ([cv, pv], own) = Self::LAYOUT.split(values);
+        let controller = Controller::<N, W>::restore_state(cr, cv, time, input).map_err(part_error("controller"))?;
+        let plant = Plant::<N, W>::restore_state(pr, pv, time, input).map_err(part_error("plant"))?;
         // −inf marks "never"; NaN is never a monitor value.
-        let monitor = Monitor::restore(Self::monitor_settings(store, &ps)?, &mut || {
+        let monitor = Monitor::restore(Self::monitor_settings(own, pv)?, &mut || {
             input.f64("monitor state").ok().filter(|x| !x.is_nan())
         })
         .ok_or("the serialized FMU state holds an impossible monitor state")?;
         // The wired inputs are exchanged afresh before every use (outputs, steps).
-        Ok(ClosedLoop { controller, plant, monitor, parts: RefCell::new((cs, ps)) })
+        Ok(ClosedLoop { controller, plant, monitor })
     }
 }
 
 // The paper's ArmClosedLoop ------------------------------------------------------------------
 
-const OWN: Declaration = monitor(2);
+/// The paper's controller and plant in one loop.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PaperWiring;
 
-/// Slots per kind (Real, Integer, Boolean) of the controller, the plant and the loop's own
-/// variables, which the loop's store holds one after the other.
-const CONTROLLER_SLOTS: [usize; 3] = c::PAPER_CONTROLLER.counts();
-const PLANT_SLOTS: [usize; 3] = p::PAPER_PLANT.counts();
-const OWN_SLOTS: [usize; 3] = OWN.counts();
-const fn total(kind: usize) -> usize {
-    CONTROLLER_SLOTS[kind] + PLANT_SLOTS[kind] + OWN_SLOTS[kind]
+impl Wiring<2> for PaperWiring {
+    type Controller = c::PaperArm;
+    type Plant = p::PaperArm;
 }
 
-pub type Store = FixedStore<{ total(0) }, { total(1) }, { total(2) }>;
+pub type ArmClosedLoop = ClosedLoop<2, PaperWiring>;
 
 /// The interface: both parts' variables under `controller.` and `plant.`, without the wired
 /// inputs (plant q → controller q, controller tau → plant tau), then the monitor's.
@@ -457,63 +399,14 @@ pub static DESCRIPTION: LazyLock<ModelDescription> = LazyLock::new(|| {
         fixed_internal_step_size: c::DESCRIPTION.fixed_internal_step_size,
     };
     let parts = parts(&c::DESCRIPTION, &p::DESCRIPTION);
-    debug_assert_eq!(
-        offsets(&parts).1,
-        [
-            CONTROLLER_SLOTS[0] + PLANT_SLOTS[0],
-            CONTROLLER_SLOTS[1] + PLANT_SLOTS[1],
-            CONTROLLER_SLOTS[2] + PLANT_SLOTS[2]
-        ]
-    );
-    compose(header, &parts, &WIRES, &OWN, &NoFacts).seal(&[]).expect("the closed loop's description passes its checks")
+    compose(header, &parts, &ArmClosedLoop::LAYOUT, &WIRES, &monitor(2), &NoFacts)
+        .seal(&[])
+        .expect("the closed loop's description passes its checks")
 });
-
-/// Const generic lengths need items: the parts' counts per kind.
-const CR: usize = CONTROLLER_SLOTS[0];
-const CI: usize = CONTROLLER_SLOTS[1];
-const CB: usize = CONTROLLER_SLOTS[2];
-const PR: usize = PLANT_SLOTS[0];
-const PI: usize = PLANT_SLOTS[1];
-const PB: usize = PLANT_SLOTS[2];
-
-/// The start values: the parts' and the monitor's.
-pub fn start() -> Store {
-    let (cs, ps) = (c::start(), p::start());
-    let mut store = FixedStore::new(&DESCRIPTION, [0.0; total(0)], [0; total(1)], [false; total(2)]);
-    store.real[..CR].copy_from_slice(&cs.real);
-    store.real[CR..CR + PR].copy_from_slice(&ps.real);
-    store.real[CR + PR..].copy_from_slice(&OWN.real_starts::<{ OWN_SLOTS[0] }>());
-    store.integer[..CI].copy_from_slice(&cs.integer);
-    store.integer[CI..CI + PI].copy_from_slice(&ps.integer);
-    store.integer[CI + PI..].copy_from_slice(&OWN.integer_starts::<{ OWN_SLOTS[1] }>());
-    store.boolean[..CB].copy_from_slice(&cs.boolean);
-    store.boolean[CB..CB + PB].copy_from_slice(&ps.boolean);
-    store.boolean[CB + PB..].copy_from_slice(&OWN.boolean_starts::<{ OWN_SLOTS[2] }>());
-    store
-}
-
-/// The paper's controller and plant in one loop.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PaperWiring;
-
-impl Wiring<2> for PaperWiring {
-    type Controller = c::PaperArm;
-    type Plant = p::PaperArm;
-    type Store = Store;
-
-    fn part_stores(_: &Store) -> (c::Store, p::Store) {
-        (c::start(), p::start())
-    }
-}
-
-pub type ArmClosedLoop = ClosedLoop<2, PaperWiring>;
 
 impl FixedModel for ArmClosedLoop {
     fn description() -> &'static ModelDescription {
         &DESCRIPTION
-    }
-    fn start() -> Store {
-        start()
     }
 }
 

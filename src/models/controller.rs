@@ -24,14 +24,14 @@ use crate::core::trajectory::{PaperTrajectory, Ramp, Reference, Trajectory};
 use crate::core::{Manipulator, Vector};
 use crate::fmu::codec::{StateReader, StateWriter};
 use crate::fmu::declaration::Declaration;
-use crate::fmu::description::ModelDescription;
-use crate::fmu::description::{Experiment, Header, ValueStore};
-use crate::fmu::model::FixedModel;
-use crate::fmu::model::{Exchange, Model, StepRefusal, StepWarning};
+use crate::fmu::description::{Experiment, Header, ModelDescription};
+use crate::fmu::model::{Exchange, FixedModel, Model, StepRefusal, StepWarning};
+use crate::fmu::store::{Values, ValuesMut};
 use crate::fmu::xml::ssp::parameter_set;
 use std::cell::Cell;
 use std::fmt::Debug;
 use std::marker::PhantomData;
+use std::sync::LazyLock;
 
 /// What a controller knows of its arm beyond the variables every controller has: its nominal
 /// model (the paper's m1 … I2, or a URDF's chain with a payload), and the built-in trajectory
@@ -39,16 +39,18 @@ use std::marker::PhantomData;
 pub trait NominalArm<const N: usize>: Debug + Clone + PartialEq + Send + 'static {
     /// The declaration's variant (models::declaration::PAPER or CHAIN).
     const VARIANT: u8;
-    type Store: ValueStore + Debug + PartialEq;
+    /// What the nominal model is built from besides the values (a robot's chain): the model's
+    /// [`Model::Resources`].
+    type Resources: Copy + Debug + PartialEq + Send + 'static;
     type Arm: Manipulator<N> + Debug + Clone + PartialEq + Send + 'static;
     /// The cost of one tick (law and observer step), in ns on the bench machine (by measurement:
     /// the controller FMU's 10 s step over 10 000 ticks), which bounds the work per call.
     const TICK_NS: f64;
-    fn nominal(store: &Self::Store) -> Result<Self::Arm, String>;
+    fn nominal(resources: Self::Resources, values: Values) -> Result<Self::Arm, String>;
     fn trajectory(t: f64) -> Option<Reference<N>>;
 }
 
-/// Where the controller's variables sit in a store: constants of its declaration, the same
+/// Where the controller's variables sit in its values: constants of its declaration, the same
 /// code for the paper's arm and any chain.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Slots<const N: usize> {
@@ -175,13 +177,18 @@ pub struct SampledController<const N: usize, K: NominalArm<N>> {
     /// The command behind the current outputs, keyed by the measurement it was made for, so
     /// that the step after a read does not evaluate the model a second time.
     last: Cell<Option<(Vector<N>, Command<N>)>>,
+    /// What the nominal model is built from besides the values, for a retune.
+    resources: K::Resources,
     arm: PhantomData<K>,
 }
 
-fn configure<const N: usize, K: NominalArm<N>>(store: &K::Store) -> Result<Config<N, K::Arm>, String> {
+fn configure<const N: usize, K: NominalArm<N>>(
+    resources: K::Resources,
+    values: Values,
+) -> Result<Config<N, K::Arm>, String> {
     let slots = &SampledController::<N, K>::SLOTS;
-    let (r, integer, boolean) = (store.real(), store.integer(), store.boolean());
-    let arm = K::nominal(store)?;
+    let (r, integer, boolean) = (values.real, values.integer, values.boolean);
+    let arm = K::nominal(resources, values)?;
     // The step limit of a triple pole at −ω is exactly 2/ω; the closed form for the cubic's
     // roots would be off by ~0.1 % at this defective root.
     let (observer, step_limit) = match integer[slots.observer_form] {
@@ -238,7 +245,7 @@ fn configure<const N: usize, K: NominalArm<N>>(store: &K::Store) -> Result<Confi
 }
 
 impl<const N: usize, K: NominalArm<N>> SampledController<N, K> {
-    /// Where this variant's variables sit in its store.
+    /// Where this variant's variables sit in its values.
     const SLOTS: Slots<N> = Slots::of(&Declaration { entries: CONTROLLER, variant: K::VARIANT, joints: N });
 
     /// The ticks one call takes at most: MAX_TICKS_PER_CALL, fewer for a costly arm.
@@ -249,8 +256,9 @@ impl<const N: usize, K: NominalArm<N>> SampledController<N, K> {
         self.dynamic.clock
     }
 
-    fn from_parts(store: &K::Store, dynamic: Dynamic<N>) -> Result<Self, String> {
-        Ok(SampledController { config: configure::<N, K>(store)?, dynamic, last: Cell::new(None), arm: PhantomData })
+    fn from_parts(resources: K::Resources, values: Values, dynamic: Dynamic<N>) -> Result<Self, String> {
+        let config = configure::<N, K>(resources, values)?;
+        Ok(SampledController { config, dynamic, last: Cell::new(None), resources, arm: PhantomData })
     }
 
     fn started(&self) -> bool {
@@ -270,8 +278,8 @@ impl<const N: usize, K: NominalArm<N>> SampledController<N, K> {
 
     /// The tracked reference at t: the paper's trajectory or the external inputs, blended over
     /// ramp_time from the q of the first tick (until then, the q set last).
-    fn reference(&self, d: &Dynamic<N>, store: &K::Store, q: &Vector<N>, t: f64) -> Reference<N> {
-        let (r, slots) = (store.real(), &Self::SLOTS);
+    fn reference(&self, d: &Dynamic<N>, values: Values, q: &Vector<N>, t: f64) -> Reference<N> {
+        let (r, slots) = (values.real, &Self::SLOTS);
         let built_in = if self.config.external_reference { None } else { K::trajectory(t) };
         let target = built_in.unwrap_or_else(|| Reference {
             position: read(r, &slots.q_ref),
@@ -287,20 +295,20 @@ impl<const N: usize, K: NominalArm<N>> SampledController<N, K> {
     /// predicted as x̂1 + ν with the innovation ν = y − x̂1 of the sample; the law acts on that
     /// prediction, with the compensator term a2 ν, against the reference at t + sample_period,
     /// when the plant will receive the torque. Returns the advanced observer and the command.
-    fn predicted(&self, d: &Dynamic<N>, store: &K::Store, y: &Vector<N>, t: f64) -> Option<(EsoState<N>, Command<N>)> {
+    fn predicted(&self, d: &Dynamic<N>, values: Values, y: &Vector<N>, t: f64) -> Option<(EsoState<N>, Command<N>)> {
         let (core, period) = (&self.config.core, self.config.sample_period);
         let eso = Self::observer_at(d, y);
         let applied = core.applied(&eso, y, &d.held, &d.low_pass)?;
         let advanced = core.observe(&eso, y, &applied, period);
         let predicted = advanced.position + (y - eso.position);
-        let command = core.command(&advanced, &predicted, &self.reference(d, store, y, t + period), &d.low_pass)?;
+        let command = core.command(&advanced, &predicted, &self.reference(d, values, y, t + period), &d.low_pass)?;
         Some((advanced, command))
     }
 
     /// The command to step with at a tick on this communication point: the one behind the
     /// outputs the master read, or, after a restored state, the same rebuilt from that torque.
-    fn applied_command(&self, store: &K::Store, eso: &EsoState<N>) -> Option<Command<N>> {
-        let (r, slots) = (store.real(), &Self::SLOTS);
+    fn applied_command(&self, values: Values, eso: &EsoState<N>) -> Option<Command<N>> {
+        let (r, slots) = (values.real, &Self::SLOTS);
         let (q, tau) = (read(r, &slots.q), read(r, &slots.tau));
         match self.last.get() {
             Some((x1, command)) if x1 == q && command.torque == tau => Some(command),
@@ -368,16 +376,17 @@ impl<const N: usize, K: NominalArm<N>> SampledController<N, K> {
 }
 
 impl<const N: usize, K: NominalArm<N>> Model for SampledController<N, K> {
-    type Store = K::Store;
+    type Resources = K::Resources;
 
-    fn check(store: &K::Store) -> Result<(), String> {
-        configure::<N, K>(store).map(|_| ())
+    fn check(resources: K::Resources, values: Values) -> Result<(), String> {
+        configure::<N, K>(resources, values).map(|_| ())
     }
 
-    fn initial(store: &K::Store, time: f64) -> Result<Self, String> {
-        let config = configure::<N, K>(store)?;
+    fn initial(resources: K::Resources, values: ValuesMut, time: f64) -> Result<Self, String> {
+        let values = values.as_values();
+        let config = configure::<N, K>(resources, values)?;
         // x̂2(0) = 0, ζ̂(0) = 0; x̂1 follows q until the first tick (observer_at).
-        let q = read(store.real(), &Self::SLOTS.q);
+        let q = read(values.real, &Self::SLOTS.q);
         let dynamic = Dynamic {
             clock: SampleClock::new(time, config.sample_period),
             eso: EsoState::start(&q),
@@ -386,20 +395,20 @@ impl<const N: usize, K: NominalArm<N>> Model for SampledController<N, K> {
             held: Vector::<N>::zeros(),
             warned: 0,
         };
-        Ok(SampledController { config, dynamic, last: Cell::new(None), arm: PhantomData })
+        Ok(SampledController { config, dynamic, last: Cell::new(None), resources, arm: PhantomData })
     }
 
-    fn retune(&mut self, store: &K::Store) -> Result<(), String> {
-        self.config = configure::<N, K>(store)?;
+    fn retune(&mut self, values: Values) -> Result<(), String> {
+        self.config = configure::<N, K>(self.resources, values)?;
         self.last.set(None);
         Ok(())
     }
 
-    fn update_outputs(&self, store: &mut K::Store, time: f64, exchange: &Exchange) {
-        let q = read(store.real(), &Self::SLOTS.q);
+    fn update_outputs(&self, values: ValuesMut, time: f64, exchange: &Exchange) {
+        let q = read(values.real, &Self::SLOTS.q);
         let config = &self.config;
         let d = &self.dynamic;
-        let reference = self.reference(d, store, &q, time);
+        let reference = self.reference(d, values.as_values(), &q, time);
         let eso = Self::observer_at(d, &q);
         // The reference at a tick is taken at the master's time, which is the tick's up to rounding.
         let command = if !d.clock.due_at(time) {
@@ -407,7 +416,9 @@ impl<const N: usize, K: NominalArm<N>> Model for SampledController<N, K> {
         } else if config.delayed_input {
             // A Jacobi master reads right after the step, before handing over the new q: it gets
             // the command that step published. A new q (or the first sample) is predicted from.
-            (exchange.inputs_set || !d.started()).then(|| self.predicted(d, store, &q, time).map(|p| p.1)).flatten()
+            (exchange.inputs_set || !d.started())
+                .then(|| self.predicted(d, values.as_values(), &q, time).map(|p| p.1))
+                .flatten()
         } else {
             config.core.command(&eso, &q, &reference, &self.dynamic.low_pass)
         };
@@ -415,7 +426,7 @@ impl<const N: usize, K: NominalArm<N>> Model for SampledController<N, K> {
         // positive definite for every checked model, so a law always gives one at a tick.
         let tau = command.map_or(d.held, |c| c.torque);
         self.last.set(command.filter(|_| !config.delayed_input).map(|c| (q, c)));
-        let (slots, r) = (&Self::SLOTS, store.real_mut());
+        let (slots, r) = (&Self::SLOTS, values.real);
         let outputs = [
             (&slots.tau, tau),
             (&slots.q_hat, eso.position),
@@ -437,11 +448,12 @@ impl<const N: usize, K: NominalArm<N>> Model for SampledController<N, K> {
 
     fn do_step(
         &mut self,
-        store: &K::Store,
+        values: ValuesMut,
         time: f64,
         h: f64,
         exchange: &Exchange,
     ) -> Result<Option<StepWarning>, StepRefusal> {
+        let values = values.as_values();
         let clock = self.dynamic.clock;
         let period = self.config.sample_period;
         let ticks = ticks_within_cap(&clock, time, h, Self::MOST_TICKS)?;
@@ -454,7 +466,7 @@ impl<const N: usize, K: NominalArm<N>> Model for SampledController<N, K> {
                 Num(period)
             )));
         }
-        let (r, slots) = (store.real(), &Self::SLOTS);
+        let (r, slots) = (values.real, &Self::SLOTS);
         let q = read(r, &slots.q);
         // The torque the plant receives over this step: the output at `time`, as the master read it.
         let received = read(r, &slots.tau);
@@ -475,13 +487,13 @@ impl<const N: usize, K: NominalArm<N>> Model for SampledController<N, K> {
         for k in 0..ticks {
             let tick_time = clock.instant(clock.ticks + k);
             if k == 0 && on_tick && self.config.delayed_input {
-                let (advanced, command) = self.predicted(&next, store, &q, time).ok_or_else(|| non_finite(time, h))?;
+                let (advanced, command) = self.predicted(&next, values, &q, time).ok_or_else(|| non_finite(time, h))?;
                 next.eso = advanced;
                 next.low_pass = next.low_pass.advance(&command, period, core.filter_time_constant);
                 next.held = command.torque;
             } else if k == 0 && on_tick {
                 // The tick of this communication point (eq. 16): the torque the master read.
-                let command = self.applied_command(store, &next.eso).ok_or_else(|| non_finite(time, h))?;
+                let command = self.applied_command(values, &next.eso).ok_or_else(|| non_finite(time, h))?;
                 next.eso = core.observe(&next.eso, &q, &command, period);
                 next.low_pass = next.low_pass.advance(&command, period, core.filter_time_constant);
                 next.held = command.torque;
@@ -489,7 +501,7 @@ impl<const N: usize, K: NominalArm<N>> Model for SampledController<N, K> {
                 // A tick inside the step: q and the torque the plant receives are held. Where the
                 // step ends between ticks, the last tick's command is what the outputs hold.
                 if k + 1 == ticks && ends_between_ticks {
-                    let reference = self.reference(&next, store, &q, tick_time);
+                    let reference = self.reference(&next, values, &q, tick_time);
                     next.held = core
                         .command(&next.eso, &q, &reference, &next.low_pass)
                         .ok_or_else(|| non_finite(time, h))?
@@ -528,7 +540,12 @@ impl<const N: usize, K: NominalArm<N>> Model for SampledController<N, K> {
         out.u8(d.warned);
     }
 
-    fn restore_state(store: &K::Store, time: f64, input: &mut StateReader) -> Result<Self, String> {
+    fn restore_state(
+        resources: K::Resources,
+        values: Values,
+        time: f64,
+        input: &mut StateReader,
+    ) -> Result<Self, String> {
         let mut joints =
             || -> Result<Vector<N>, String> { Ok(Vector::<N>::from(input.finite_array::<N>("controller state")?)) };
         let (position, velocity, unknown_input, previous) = (joints()?, joints()?, joints()?, joints()?);
@@ -545,7 +562,8 @@ impl<const N: usize, K: NominalArm<N>> Model for SampledController<N, K> {
             return Err(format!("the warning flags {warned} are not ones this controller sets"));
         }
         let mut model = Self::from_parts(
-            store,
+            resources,
+            values,
             Dynamic {
                 clock: SampleClock { start: clock_start, period: 0.0, ticks },
                 eso: EsoState { position, velocity, unknown_input },
@@ -593,31 +611,31 @@ pub struct PaperArm;
 /// The paper's controller: its declaration for the 2-DOF arm.
 pub(crate) const PAPER_CONTROLLER: Declaration = Declaration { entries: CONTROLLER, variant: PAPER, joints: 2 };
 
-crate::fixed_model!(
-    Store,
-    start,
-    DESCRIPTION,
-    PAPER_CONTROLLER,
-    Header {
+/// The interface, built and sealed once per process.
+pub static DESCRIPTION: LazyLock<ModelDescription> = LazyLock::new(|| {
+    let header = Header {
         model_identifier: "ArmController".into(),
         description: "Extended state observer and computed-torque fault-tolerant controller for a 2-DOF robot arm \
                       (Tran et al., Actuators 2024, 13, 207)"
             .into(),
         experiment: Experiment { start: 0.0, stop: 30.0, step: 0.001 },
         fixed_internal_step_size: Some(PAPER_CONTROLLER.start("sample_period", 0)),
-    },
-    &super::declaration::PaperFacts
-);
+    };
+    PAPER_CONTROLLER
+        .describe(header, &super::declaration::PaperFacts)
+        .seal(&[])
+        .expect("the declaration passes its checks")
+});
 
 impl NominalArm<2> for PaperArm {
     const VARIANT: u8 = PAPER;
     const TICK_NS: f64 = 60.0;
-    type Store = Store;
+    type Resources = ();
     type Arm = TwoLinkArm;
 
-    fn nominal(store: &Store) -> Result<TwoLinkArm, String> {
+    fn nominal(_: (), values: Values) -> Result<TwoLinkArm, String> {
         const ARM: [usize; 9] = super::paper_arm_slots(&PAPER_CONTROLLER);
-        two_link_arm(&store.real, ARM)
+        two_link_arm(values.real, ARM)
     }
 
     fn trajectory(t: f64) -> Option<Reference<2>> {
@@ -631,9 +649,6 @@ pub type ArmController = SampledController<2, PaperArm>;
 impl FixedModel for ArmController {
     fn description() -> &'static ModelDescription {
         &DESCRIPTION
-    }
-    fn start() -> Store {
-        start()
     }
 }
 

@@ -39,11 +39,16 @@ impl ModelEntry {
     }
 }
 
-/// An instance of `M` starting from the values `start`, boxed for a shell.
-pub(crate) fn boxed<M: Model>(logger: Logger, dialect: &'static Dialect, start: M::Store) -> Result<Component, String> {
-    Ok(Box::new(Instance::<M>::new(logger, dialect, start)?))
+/// An instance of `M` as `description` describes it, made from `resources`, boxed for a shell.
+pub(crate) fn boxed<M: Model>(
+    logger: Logger,
+    dialect: &'static Dialect,
+    description: &'static ModelDescription,
+    resources: M::Resources,
+) -> Result<Component, String> {
+    Ok(Box::new(Instance::<M>::new(logger, dialect, description, resources)?))
 }
 
 fn instantiate_with<M: FixedModel>(logger: Logger, dialect: &'static Dialect) -> Result<Component, String> {
-    boxed::<M>(logger, dialect, M::start())
+    boxed::<M>(logger, dialect, M::description(), M::Resources::default())
 }

@@ -5,11 +5,11 @@
 use super::entry::ModelEntry;
 use crate::fmu::codec::{StateReader, StateWriter};
 use crate::fmu::declaration::{Declaration, Entry, NoFacts, ALL_VARIANTS};
-use crate::fmu::description::ModelDescription;
-use crate::fmu::description::{Experiment, Header};
+use crate::fmu::description::{Experiment, Header, ModelDescription};
 use crate::fmu::edition::FmiVersion;
-use crate::fmu::model::FixedModel;
-use crate::fmu::model::{Exchange, Model, StepRefusal, StepWarning};
+use crate::fmu::model::{Exchange, FixedModel, Model, StepRefusal, StepWarning};
+use crate::fmu::store::{Values, ValuesMut};
+use std::sync::LazyLock;
 
 #[rustfmt::skip]
 const VARIABLES: &[Entry] = &[
@@ -21,45 +21,42 @@ const DECLARATION: Declaration = Declaration { entries: VARIABLES, variant: ALL_
 const U: [usize; 2] = DECLARATION.slots("u");
 const Y: [usize; 12] = DECLARATION.slots("y");
 
-crate::fixed_model!(
-    Store,
-    start,
-    DESCRIPTION,
-    DECLARATION,
-    Header {
+/// The interface, built and sealed once per process.
+pub static DESCRIPTION: LazyLock<ModelDescription> = LazyLock::new(|| {
+    let header = Header {
         model_identifier: "PassThrough".into(),
         description: "Benchmark helper: copies its two inputs to twelve outputs".into(),
         experiment: Experiment { start: 0.0, stop: 30.0, step: 0.001 },
         fixed_internal_step_size: None,
-    },
-    &NoFacts
-);
+    };
+    DECLARATION.describe(header, &NoFacts).seal(&[]).expect("the declaration passes its checks")
+});
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct PassThrough;
 
 impl Model for PassThrough {
-    type Store = Store;
+    type Resources = ();
 
-    fn check(_: &Store) -> Result<(), String> {
+    fn check(_: (), _: Values) -> Result<(), String> {
         Ok(())
     }
-    fn initial(_: &Store, _: f64) -> Result<Self, String> {
+    fn initial(_: (), _: ValuesMut, _: f64) -> Result<Self, String> {
         Ok(PassThrough)
     }
-    fn retune(&mut self, _: &Store) -> Result<(), String> {
+    fn retune(&mut self, _: Values) -> Result<(), String> {
         Ok(())
     }
-    fn update_outputs(&self, store: &mut Store, _: f64, _: &Exchange) {
+    fn update_outputs(&self, values: ValuesMut, _: f64, _: &Exchange) {
         for (k, &slot) in Y.iter().enumerate() {
-            store.real[slot] = store.real[U[k % 2]];
+            values.real[slot] = values.real[U[k % 2]];
         }
     }
-    fn do_step(&mut self, _: &Store, _: f64, _: f64, _: &Exchange) -> Result<Option<StepWarning>, StepRefusal> {
+    fn do_step(&mut self, _: ValuesMut, _: f64, _: f64, _: &Exchange) -> Result<Option<StepWarning>, StepRefusal> {
         Ok(None)
     }
     fn save_state(&self, _: &mut StateWriter) {}
-    fn restore_state(_: &Store, _: f64, _: &mut StateReader) -> Result<Self, String> {
+    fn restore_state(_: (), _: Values, _: f64, _: &mut StateReader) -> Result<Self, String> {
         Ok(PassThrough)
     }
 }
@@ -67,9 +64,6 @@ impl Model for PassThrough {
 impl FixedModel for PassThrough {
     fn description() -> &'static ModelDescription {
         &DESCRIPTION
-    }
-    fn start() -> Store {
-        start()
     }
 }
 

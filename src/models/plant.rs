@@ -16,28 +16,30 @@ use crate::core::uncertainty::{FaultTiming, PaperFault, PaperUncertainty, Uncert
 use crate::core::{Manipulator, Vector};
 use crate::fmu::codec::{StateReader, StateWriter};
 use crate::fmu::declaration::Declaration;
-use crate::fmu::description::ModelDescription;
-use crate::fmu::description::{Experiment, Header, ValueStore};
-use crate::fmu::model::FixedModel;
-use crate::fmu::model::{Exchange, Model, StepRefusal, StepWarning};
+use crate::fmu::description::{Experiment, Header, ModelDescription};
+use crate::fmu::model::{Exchange, FixedModel, Model, StepRefusal, StepWarning};
+use crate::fmu::store::{Values, ValuesMut};
 use std::fmt::Debug;
+use std::sync::LazyLock;
 
 /// What a plant knows of its arm beyond the variables every plant has: its rigid-body model and
 /// what the model leaves out (friction, disturbance, faults), from its parameters.
 pub trait TrueArm<const N: usize>: Debug + Clone + PartialEq + Send + 'static {
     /// The declaration's variant (models::declaration::PAPER or CHAIN).
     const VARIANT: u8;
-    type Store: ValueStore + Debug + PartialEq;
+    /// What the arm is built from besides the values (a robot's chain): the model's
+    /// [`Model::Resources`].
+    type Resources: Copy + Debug + PartialEq + Send + 'static;
     type Arm: Manipulator<N> + Debug + Clone + PartialEq + Send + 'static;
     type Uncertainty: Uncertainty<N> + Debug + Clone + PartialEq + Send + 'static;
     /// The cost of one 1 ms substep, in ns on the bench machine (by measurement: the plant FMU's
     /// 10 s step over 10 000 substeps), which bounds the work per call (WORK_PER_CALL_NS).
     const SUBSTEP_NS: f64;
-    fn arm(store: &Self::Store) -> Result<Self::Arm, String>;
-    fn uncertainty(store: &Self::Store) -> Result<Self::Uncertainty, String>;
+    fn arm(resources: Self::Resources, values: Values) -> Result<Self::Arm, String>;
+    fn uncertainty(resources: Self::Resources, values: Values) -> Result<Self::Uncertainty, String>;
 }
 
-/// Where the plant's variables sit in a store: constants of its declaration.
+/// Where the plant's variables sit in its values: constants of its declaration.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Slots<const N: usize> {
     tau: [usize; N],
@@ -125,47 +127,49 @@ pub struct SimulatedArm<const N: usize, K: TrueArm<N>> {
     noise: NoiseSource,
     /// The sensor's reading at the current communication point: drawn once per point.
     measured: Vector<N>,
+    /// What the arm is built from besides the values, for a retune.
+    resources: K::Resources,
 }
 
-fn configure<const N: usize, K: TrueArm<N>>(store: &K::Store) -> Result<(CorePlant<N, K>, Instruments<N>), String> {
+fn configure<const N: usize, K: TrueArm<N>>(
+    resources: K::Resources,
+    values: Values,
+) -> Result<(CorePlant<N, K>, Instruments<N>), String> {
     let slots = &SimulatedArm::<N, K>::SLOTS;
-    let r = store.real();
-    let arm = K::arm(store)?;
-    let uncertainty = K::uncertainty(store)?;
-    let torque_limit = torque_limit(store.boolean()[slots.saturate], read(r, &slots.tau_max), "actuator.tau_max")?;
+    let r = values.real;
+    let arm = K::arm(resources, values)?;
+    let uncertainty = K::uncertainty(resources, values)?;
+    let torque_limit = torque_limit(values.boolean[slots.saturate], read(r, &slots.tau_max), "actuator.tau_max")?;
     let sensor = PositionSensor { noise_std: read(r, &slots.noise_std), resolution: read(r, &slots.resolution) };
     Ok((Plant { arm, uncertainty, max_substep: MAX_SUBSTEP }, Instruments { sensor, torque_limit }))
 }
 
-fn seed<const N: usize, K: TrueArm<N>>(store: &K::Store) -> u64 {
+fn seed<const N: usize, K: TrueArm<N>>(values: Values) -> u64 {
     // The Integer's bit pattern: every seed, negative ones too, is its own sequence.
-    store.integer()[SimulatedArm::<N, K>::SLOTS.seed] as u32 as u64
+    values.integer[SimulatedArm::<N, K>::SLOTS.seed] as u32 as u64
 }
 
 /// The start state q0, q̇0.
-fn start_state<const N: usize, K: TrueArm<N>>(store: &K::Store) -> ArmState<N> {
+fn start_state<const N: usize, K: TrueArm<N>>(values: Values) -> ArmState<N> {
     let slots = &SimulatedArm::<N, K>::SLOTS;
-    ArmState { q: read(store.real(), &slots.q0), qdot: read(store.real(), &slots.qdot0) }
+    ArmState { q: read(values.real, &slots.q0), qdot: read(values.real, &slots.qdot0) }
 }
 
 /// The paper's plant: its declaration for the 2-DOF arm.
 pub(crate) const PAPER_PLANT: Declaration = Declaration { entries: PLANT, variant: PAPER, joints: 2 };
 
-crate::fixed_model!(
-    Store,
-    start,
-    DESCRIPTION,
-    PAPER_PLANT,
-    Header {
+/// The interface, built and sealed once per process.
+pub static DESCRIPTION: LazyLock<ModelDescription> = LazyLock::new(|| {
+    let header = Header {
         model_identifier: "ArmPlant".into(),
         description: "2-DOF planar robot arm with friction, disturbance and injected actuator faults (Tran et al., \
                       Actuators 2024, 13, 207), integrated with RK4 substeps between communication points"
             .into(),
         experiment: Experiment { start: 0.0, stop: 30.0, step: 0.001 },
         fixed_internal_step_size: None,
-    },
-    &super::declaration::PaperFacts
-);
+    };
+    PAPER_PLANT.describe(header, &super::declaration::PaperFacts).seal(&[]).expect("the declaration passes its checks")
+});
 
 /// Slots of the paper's plant parameters beyond those every plant has.
 pub(crate) mod paper_slots {
@@ -184,10 +188,10 @@ pub(crate) mod paper_slots {
 
 /// The paper's friction, disturbance and faults: the paper's fault profiles with their
 /// parameters, each part switchable.
-fn paper_uncertainty(store: &Store) -> Result<PaperUncertainty, String> {
+fn paper_uncertainty(values: Values) -> Result<PaperUncertainty, String> {
     use paper_slots::*;
-    let r = &store.real;
-    let fault = match store.integer[FAULT] {
+    let r = values.real;
+    let fault = match values.integer[FAULT] {
         0 => PaperFault::None,
         1 => PaperFault::Incipient(FaultTiming { onset: pair(r, INCIPIENT_TF), rate: pair(r, INCIPIENT_RATE) }),
         2 => PaperFault::Abrupt {
@@ -197,15 +201,15 @@ fn paper_uncertainty(store: &Store) -> Result<PaperUncertainty, String> {
         other => return Err(format!("fault = {other} is not none (0), incipient (1) or abrupt (2)")),
     };
     Ok(PaperUncertainty {
-        friction: store.boolean[FRICTION],
-        disturbance: store.boolean[DISTURBANCE],
+        friction: values.boolean[FRICTION],
+        disturbance: values.boolean[DISTURBANCE],
         fault,
         fault_scale: pair(r, FAULT_SCALE),
     })
 }
 
 impl<const N: usize, K: TrueArm<N>> SimulatedArm<N, K> {
-    /// Where this variant's variables sit in its store.
+    /// Where this variant's variables sit in its values.
     const SLOTS: Slots<N> = Slots::of(&Declaration { entries: PLANT, variant: K::VARIANT, joints: N });
 
     /// The substeps one call takes at most: MAX_SUBSTEPS_PER_CALL, fewer for a costly arm.
@@ -219,7 +223,7 @@ impl<const N: usize, K: TrueArm<N>> SimulatedArm<N, K> {
     /// sensor, unless `hold_reading` (a sampled loop reads it at its ticks only).
     pub(crate) fn integrate(
         &mut self,
-        store: &K::Store,
+        values: Values,
         time: f64,
         h: f64,
         hold_reading: bool,
@@ -233,7 +237,7 @@ impl<const N: usize, K: TrueArm<N>> SimulatedArm<N, K> {
                 Num(h), Num(longest), Num(MAX_SUBSTEP), WORK_PER_CALL_NS.min(substeps as f64 * K::SUBSTEP_NS) * 1e-9, Num(longest)
             )));
         }
-        let command = read(store.real(), &Self::SLOTS.tau);
+        let command = read(values.real, &Self::SLOTS.tau);
         let tau = self.instruments.torque_limit.as_ref().map_or(command, |limit| clip(&command, limit));
         match self.plant.advance(time, h, &self.state, &tau) {
             Ok(next) => {
@@ -256,28 +260,29 @@ impl<const N: usize, K: TrueArm<N>> SimulatedArm<N, K> {
 }
 
 impl<const N: usize, K: TrueArm<N>> Model for SimulatedArm<N, K> {
-    type Store = K::Store;
+    type Resources = K::Resources;
 
-    fn check(store: &K::Store) -> Result<(), String> {
-        configure::<N, K>(store).map(|_| ())
+    fn check(resources: K::Resources, values: Values) -> Result<(), String> {
+        configure::<N, K>(resources, values).map(|_| ())
     }
 
-    fn initial(store: &K::Store, _time: f64) -> Result<Self, String> {
-        let (plant, instruments) = configure::<N, K>(store)?;
-        let state = start_state::<N, K>(store);
-        let noise = NoiseSource::new(seed::<N, K>(store));
-        let mut model = SimulatedArm { plant, instruments, state, noise, measured: state.q };
+    fn initial(resources: K::Resources, values: ValuesMut, _time: f64) -> Result<Self, String> {
+        let values = values.as_values();
+        let (plant, instruments) = configure::<N, K>(resources, values)?;
+        let state = start_state::<N, K>(values);
+        let noise = NoiseSource::new(seed::<N, K>(values));
+        let mut model = SimulatedArm { plant, instruments, state, noise, measured: state.q, resources };
         // The first draw belongs to t = start.
         model.read_sensor();
         Ok(model)
     }
 
-    fn retune(&mut self, store: &K::Store) -> Result<(), String> {
-        (self.plant, self.instruments) = configure::<N, K>(store)?;
+    fn retune(&mut self, values: Values) -> Result<(), String> {
+        (self.plant, self.instruments) = configure::<N, K>(self.resources, values)?;
         Ok(())
     }
 
-    fn update_outputs(&self, store: &mut K::Store, time: f64, _: &Exchange) {
+    fn update_outputs(&self, values: ValuesMut, time: f64, _: &Exchange) {
         let x = &self.state;
         // M(q) is positive definite for every checked parameter set, so ζ always exists.
         let zeta = self.plant.lumped_input(time, x).unwrap_or_else(Vector::<N>::zeros);
@@ -291,18 +296,18 @@ impl<const N: usize, K: TrueArm<N>> Model for SimulatedArm<N, K> {
             (&slots.kappa, kappa),
         ];
         for (slots, value) in outputs {
-            write(store.real_mut(), slots, &value);
+            write(values.real, slots, &value);
         }
     }
 
     fn do_step(
         &mut self,
-        store: &K::Store,
+        values: ValuesMut,
         time: f64,
         h: f64,
         _: &Exchange,
     ) -> Result<Option<StepWarning>, StepRefusal> {
-        self.integrate(store, time, h, false).map(|_| None)
+        self.integrate(values.as_values(), time, h, false).map(|_| None)
     }
 
     fn save_state(&self, out: &mut StateWriter) {
@@ -314,18 +319,24 @@ impl<const N: usize, K: TrueArm<N>> Model for SimulatedArm<N, K> {
         out.u128(self.noise.position());
     }
 
-    fn restore_state(store: &K::Store, _time: f64, input: &mut StateReader) -> Result<Self, String> {
+    fn restore_state(
+        resources: K::Resources,
+        values: Values,
+        _time: f64,
+        input: &mut StateReader,
+    ) -> Result<Self, String> {
         let mut joints =
             || -> Result<Vector<N>, String> { Ok(Vector::<N>::from(input.finite_array::<N>("arm state")?)) };
         let (q, qdot, measured) = (joints()?, joints()?, joints()?);
         let position = input.u128("noise generator position")?;
-        let (plant, instruments) = configure::<N, K>(store)?;
+        let (plant, instruments) = configure::<N, K>(resources, values)?;
         Ok(SimulatedArm {
             plant,
             instruments,
             state: ArmState { q, qdot },
-            noise: NoiseSource::at(seed::<N, K>(store), position),
+            noise: NoiseSource::at(seed::<N, K>(values), position),
             measured,
+            resources,
         })
     }
 }
@@ -338,16 +349,16 @@ pub struct PaperArm;
 impl TrueArm<2> for PaperArm {
     const VARIANT: u8 = PAPER;
     const SUBSTEP_NS: f64 = 800.0;
-    type Store = Store;
+    type Resources = ();
     type Arm = TwoLinkArm;
     type Uncertainty = PaperUncertainty;
 
-    fn arm(store: &Store) -> Result<TwoLinkArm, String> {
-        two_link_arm(&store.real, paper_slots::ARM)
+    fn arm(_: (), values: Values) -> Result<TwoLinkArm, String> {
+        two_link_arm(values.real, paper_slots::ARM)
     }
 
-    fn uncertainty(store: &Store) -> Result<PaperUncertainty, String> {
-        paper_uncertainty(store)
+    fn uncertainty(_: (), values: Values) -> Result<PaperUncertainty, String> {
+        paper_uncertainty(values)
     }
 }
 
@@ -357,9 +368,6 @@ pub type ArmPlant = SimulatedArm<2, PaperArm>;
 impl FixedModel for ArmPlant {
     fn description() -> &'static ModelDescription {
         &DESCRIPTION
-    }
-    fn start() -> Store {
-        start()
     }
 }
 

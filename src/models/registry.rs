@@ -4,7 +4,7 @@
 //! resources instead (their interface is the URDF's).
 
 use super::entry::{boxed, Component, ModelEntry};
-use super::robot::{self, RobotClosedLoop, RobotController, RobotPlant, RobotSpec, RobotStore, Role};
+use super::robot::{self, RobotClosedLoop, RobotController, RobotPlant, RobotSpec, Role};
 use super::{closed_loop, controller, pass_through, plant};
 use crate::fmu::instance::Dialect;
 use crate::fmu::logger::Logger;
@@ -69,13 +69,13 @@ fn robot_instance(
         ));
     };
     let interface = robot::interface(role, &spec);
-    let start = RobotStore::start(interface);
+    let (d, arm) = (&interface.description, &interface.spec.robot);
     macro_rules! dispatch {
         ($($n:literal)*) => {
-            match (role, spec.robot.joints.len()) {
-                $((Role::Controller, $n) => boxed::<RobotController<$n>>(logger, dialect, start),
-                  (Role::Plant, $n) => boxed::<RobotPlant<$n>>(logger, dialect, start),
-                  (Role::ClosedLoop, $n) => boxed::<RobotClosedLoop<$n>>(logger, dialect, start),)*
+            match (role, arm.joints.len()) {
+                $((Role::Controller, $n) => boxed::<RobotController<$n>>(logger, dialect, d, arm),
+                  (Role::Plant, $n) => boxed::<RobotPlant<$n>>(logger, dialect, d, arm),
+                  (Role::ClosedLoop, $n) => boxed::<RobotClosedLoop<$n>>(logger, dialect, d, (arm, arm)),)*
                 (_, n) => Err(format!("robot FMUs have 1 to {} joints, this one {n}", robot::MAX_JOINTS)),
             }
         };

@@ -16,9 +16,10 @@ use crate::core::chain::{Chain, JointKind, MassProperties};
 use crate::core::num::Num;
 use crate::core::trajectory::Reference;
 use crate::core::uncertainty::{FaultTiming, JointFault, JointUncertainty};
-use crate::fmu::compose::{compose, offsets};
+use crate::fmu::compose::compose;
 use crate::fmu::declaration::Declaration;
-use crate::fmu::description::{Experiment, Header, Kind, ModelDescription, ValueStore};
+use crate::fmu::description::{Experiment, Header, ModelDescription};
+use crate::fmu::store::Values;
 use crate::resources::{self, settings};
 use crate::urdf::{self, Ends, Robot};
 use nalgebra::{Matrix3, Vector3};
@@ -227,12 +228,9 @@ pub fn describe(role: Role, spec: &RobotSpec) -> ModelDescription {
         Role::ClosedLoop => {
             let (controller, plant) = (describe(Role::Controller, spec), describe(Role::Plant, spec));
             let parts = closed_loop::parts(&controller, &plant);
-            // The loop's store is the parts' stores one after the other, then its own variables.
-            let counts = |role: Role| role.declaration(n).counts();
-            let (c, p) = (counts(Role::Controller), counts(Role::Plant));
-            assert_eq!(offsets(&parts).1, [c[0] + p[0], c[1] + p[1], c[2] + p[2]]);
+            let layout = closed_loop::layout(&Role::Controller.declaration(n), &Role::Plant.declaration(n));
             // The monitor's per-joint units follow the joints (m for a prismatic one).
-            compose(header, &parts, &closed_loop::WIRES, &role.declaration(n), &facts)
+            compose(header, &parts, &layout, &closed_loop::WIRES, &role.declaration(n), &facts)
         }
         _ => role.declaration(n).describe(header, &facts),
     };
@@ -246,8 +244,6 @@ pub struct RobotInterface {
     pub role: Role,
     pub spec: RobotSpec,
     pub description: ModelDescription,
-    /// A closed loop's controller and plant, whose stores it holds; none for a part.
-    pub parts: Option<[&'static RobotInterface; 2]>,
 }
 
 /// The robot interfaces built so far in this process.
@@ -262,98 +258,19 @@ pub fn interface(role: Role, spec: &RobotSpec) -> &'static RobotInterface {
     if let Some(found) = find() {
         return found;
     }
-    // A loop's parts first, each kept for itself; the lock is not held meanwhile.
-    let parts = (role == Role::ClosedLoop).then(|| Role::PARTS.map(|part| interface(part, spec)));
+    // Built without the lock held: describing a robot takes a while.
     let description = describe(role, spec);
     let mut built = INTERFACES.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
     // Another thread may have built it meanwhile: one interface per role and arm.
     if let Some(found) = built.iter().copied().find(|i| i.role == role && i.spec == *spec) {
         return found;
     }
-    let made: &'static RobotInterface =
-        Box::leak(Box::new(RobotInterface { role, spec: spec.clone(), description, parts }));
+    let made: &'static RobotInterface = Box::leak(Box::new(RobotInterface { role, spec: spec.clone(), description }));
     built.push(made);
     made
 }
 
-/// The values of a robot FMU's variables, and the interface they belong to.
-#[derive(Debug, Clone)]
-pub struct RobotStore {
-    pub interface: &'static RobotInterface,
-    real: Vec<f64>,
-    integer: Vec<i32>,
-    boolean: Vec<bool>,
-}
-
-impl PartialEq for RobotStore {
-    fn eq(&self, other: &Self) -> bool {
-        std::ptr::eq(self.interface, other.interface)
-            && self.real == other.real
-            && self.integer == other.integer
-            && self.boolean == other.boolean
-    }
-}
-
-impl RobotStore {
-    /// The declared start values. A closed loop's slots that no variable names (the inputs wired
-    /// inside) hold their part's start.
-    pub fn start(interface: &'static RobotInterface) -> RobotStore {
-        let d = &interface.description;
-        let mut store = RobotStore {
-            interface,
-            real: vec![0.0; d.count(Kind::Real)],
-            integer: vec![0; d.count(Kind::Integer)],
-            boolean: vec![false; d.count(Kind::Boolean)],
-        };
-        if let Some(parts) = interface.parts {
-            let mut at = [0usize; 3];
-            for part in parts.map(RobotStore::start) {
-                store.real[at[0]..at[0] + part.real.len()].copy_from_slice(&part.real);
-                store.integer[at[1]..at[1] + part.integer.len()].copy_from_slice(&part.integer);
-                store.boolean[at[2]..at[2] + part.boolean.len()].copy_from_slice(&part.boolean);
-                at = [at[0] + part.real.len(), at[1] + part.integer.len(), at[2] + part.boolean.len()];
-            }
-        }
-        for v in &d.variables {
-            match v.kind {
-                Kind::Real => store.real[v.slot] = v.start,
-                Kind::Integer => store.integer[v.slot] = v.start as i32,
-                Kind::Boolean => store.boolean[v.slot] = v.start != 0.0,
-            }
-        }
-        store
-    }
-
-    fn robot(&self) -> &'static Robot {
-        &self.interface.spec.robot
-    }
-}
-
-impl ValueStore for RobotStore {
-    fn description(&self) -> &'static ModelDescription {
-        &self.interface.description
-    }
-    fn real(&self) -> &[f64] {
-        &self.real
-    }
-    fn real_mut(&mut self) -> &mut [f64] {
-        &mut self.real
-    }
-    fn integer(&self) -> &[i32] {
-        &self.integer
-    }
-    fn integer_mut(&mut self) -> &mut [i32] {
-        &mut self.integer
-    }
-    fn boolean(&self) -> &[bool] {
-        &self.boolean
-    }
-    fn boolean_mut(&mut self) -> &mut [bool] {
-        &mut self.boolean
-    }
-}
-
-/// Where a chain's nominal or true model sits in a store: gravity and payload.
+/// Where a chain's nominal or true model sits in its values: gravity and payload.
 #[derive(Debug, Clone, Copy)]
 struct ChainSlots {
     gravity: [usize; 3],
@@ -372,12 +289,11 @@ impl ChainSlots {
 }
 
 /// The URDF's chain under `gravity[1..3]`, with `payload.mass` at `payload.com` on its last link.
-fn chain<const N: usize>(store: &RobotStore, slots: &ChainSlots) -> Result<Chain<N>, String> {
-    let r = store.real();
+fn chain<const N: usize>(robot: &Robot, values: Values, slots: &ChainSlots) -> Result<Chain<N>, String> {
+    let r = values.real;
     let gravity = Vector3::from(read(r, &slots.gravity).into_owned());
     let mass = r[slots.payload_mass];
     let centre = Vector3::from(read(r, &slots.payload_com).into_owned());
-    let robot = store.robot();
     let mut chain =
         robot.chain::<N>(gravity).ok_or_else(|| format!("the arm has {} joints, not {N}", robot.joints.len()))?;
     if mass != 0.0 {
@@ -407,7 +323,7 @@ fn chain<const N: usize>(store: &RobotStore, slots: &ChainSlots) -> Result<Chain
     Ok(chain)
 }
 
-/// Where a chain plant's friction and faults sit in its store.
+/// Where a chain plant's friction and faults sit in its values.
 #[derive(Debug, Clone, Copy)]
 struct JointSlots<const N: usize> {
     fault: usize,
@@ -448,11 +364,11 @@ impl<const N: usize> NominalArm<N> for UrdfArm<N> {
     const VARIANT: u8 = CHAIN;
     // 0.8 µs at 6 joints, 1.0 µs at 7 (UR5, Panda).
     const TICK_NS: f64 = 200.0 + 4.0 * cubed(N);
-    type Store = RobotStore;
+    type Resources = &'static Robot;
     type Arm = Chain<N>;
 
-    fn nominal(store: &RobotStore) -> Result<Chain<N>, String> {
-        chain(store, &Self::NOMINAL)
+    fn nominal(robot: &'static Robot, values: Values) -> Result<Chain<N>, String> {
+        chain(robot, values, &Self::NOMINAL)
     }
 
     fn trajectory(_: f64) -> Option<Reference<N>> {
@@ -465,21 +381,21 @@ impl<const N: usize> TrueArm<N> for UrdfArm<N> {
     // 1.6 µs at 2 joints, 9.4 at 6, 14.3 at 7 (Prism, UR5, Panda; the exponential step of a damped
     // arm costs no more: 9.9 µs for the xArm7).
     const SUBSTEP_NS: f64 = 1200.0 + 40.0 * cubed(N);
-    type Store = RobotStore;
+    type Resources = &'static Robot;
     type Arm = Chain<N>;
     type Uncertainty = JointUncertainty<N>;
 
-    fn arm(store: &RobotStore) -> Result<Chain<N>, String> {
-        chain(store, &Self::TRUE)
+    fn arm(robot: &'static Robot, values: Values) -> Result<Chain<N>, String> {
+        chain(robot, values, &Self::TRUE)
     }
 
-    fn uncertainty(store: &RobotStore) -> Result<JointUncertainty<N>, String> {
-        let (s, r) = (&Self::JOINTS, store.real());
+    fn uncertainty(_: &'static Robot, values: Values) -> Result<JointUncertainty<N>, String> {
+        let (s, r) = (&Self::JOINTS, values.real);
         let profile = |[tf, rate, theta]: &[[usize; N]; 3]| JointFault::Active {
             timing: FaultTiming { onset: read(r, tf), rate: read(r, rate) },
             theta: read(r, theta),
         };
-        let fault = match store.integer()[s.fault] {
+        let fault = match values.integer[s.fault] {
             0 => JointFault::None,
             1 => profile(&s.incipient),
             2 => profile(&s.abrupt),
@@ -492,12 +408,6 @@ impl<const N: usize> TrueArm<N> for UrdfArm<N> {
 impl<const N: usize> Wiring<N> for UrdfArm<N> {
     type Controller = UrdfArm<N>;
     type Plant = UrdfArm<N>;
-    type Store = RobotStore;
-
-    fn part_stores(store: &RobotStore) -> (RobotStore, RobotStore) {
-        let [controller, plant] = store.interface.parts.expect("a closed loop's interface names its parts");
-        (RobotStore::start(controller), RobotStore::start(plant))
-    }
 }
 
 pub type RobotController<const N: usize> = SampledController<N, UrdfArm<N>>;
@@ -508,18 +418,19 @@ pub type RobotClosedLoop<const N: usize> = ClosedLoop<N, UrdfArm<N>>;
 mod tests {
     use super::*;
     use crate::core::Manipulator;
+    use crate::fmu::store::Store;
 
     const ARM: &str = include_str!("../../tests/urdf/three_joint_arm.urdf");
 
     /// The chain of `spec` with a payload of `mass` at `com`, as the plant FMU builds it.
     fn loaded(spec: &RobotSpec, mass: f64, com: [f64; 3]) -> Chain<3> {
-        let mut store = RobotStore::start(interface(Role::Plant, spec));
+        let mut store = Store::start(&interface(Role::Plant, spec).description);
         let slots = UrdfArm::<3>::TRUE;
         store.real[slots.payload_mass] = mass;
         for (slot, x) in slots.payload_com.into_iter().zip(com) {
             store.real[slot] = x;
         }
-        chain::<3>(&store, &slots).unwrap()
+        chain::<3>(&spec.robot, store.values(), &slots).unwrap()
     }
 
     #[test]
