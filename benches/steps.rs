@@ -70,7 +70,7 @@ fn instantiate(guid: &str, name: &str, callbacks: &fmi2CallbackFunctions) -> fmi
 }
 
 fn vr(d: &ftc_fmu::fmu::description::ModelDescription, names: &[&str]) -> Vec<u32> {
-    names.iter().map(|n| d.variables.iter().find(|v| v.name == *n).unwrap().value_reference).collect()
+    names.iter().map(|n| d.scalars.iter().find(|v| v.name == *n).unwrap().value_reference).collect()
 }
 
 /// The core step's arithmetic for the paper's arm written out by hand: scalars, no traits, no

@@ -22,7 +22,7 @@ fn main() {
     let c = unsafe {
         fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &callbacks, 0, 0)
     };
-    let vr = |n: &str| d.by_name(n).unwrap().value_reference;
+    let vr = |n: &str| d.scalar_named(n).unwrap().value_reference;
     let (q, tau) = ([vr("q[1]"), vr("q[2]")], [vr("tau[1]"), vr("tau[2]")]);
     unsafe {
         fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);

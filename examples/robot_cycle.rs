@@ -61,7 +61,7 @@ fn instantiate(guid: &str, name: &str, resources: &str, callbacks: &fmi2Callback
 fn vrs(d: &ftc_fmu::fmu::description::ModelDescription, names: &[String]) -> Vec<u32> {
     names
         .iter()
-        .map(|n| d.variables.iter().find(|v| v.name == *n).unwrap_or_else(|| panic!("{n}")).value_reference)
+        .map(|n| d.scalars.iter().find(|v| v.name == *n).unwrap_or_else(|| panic!("{n}")).value_reference)
         .collect()
 }
 

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ArmPlant" guid="{79d588e0-5080-adf2-488a-0e1b20c4afcb}" description="2-DOF planar robot arm with friction, disturbance and injected actuator faults (Tran et al., Actuators 2024, 13, 207), integrated with RK4 substeps between communication points" author="ftc-fmu" version="0.1.0" generationTool="ftc-fmu (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ArmPlant" guid="{abd64ccb-1f30-e9de-b7b7-5f2b9d73fbdc}" description="2-DOF planar robot arm with friction, disturbance and injected actuator faults (Tran et al., Actuators 2024, 13, 207), integrated with RK4 substeps between communication points" author="ftc-fmu" version="0.1.0" generationTool="ftc-fmu (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ArmPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>

@@ -115,7 +115,7 @@ fn after_ok(op: &Op, before: State, saved: Option<State>) -> State {
 /// state they claim; serialized through `helper`, another instance of the same model.
 fn crafted(helper: &Fmu, saved: fmi2FMUstate, saved_state: State, patch: &Patch) -> (Vec<u8>, Option<State>) {
     let bytes = Crafted::open(serialize(helper, saved));
-    let count = |kind: Kind| helper.which.description().variables.iter().filter(|v| v.kind == kind).count();
+    let count = |kind: Kind| helper.which.description().scalars.iter().filter(|v| v.kind == kind).count();
     let integers = count(Kind::Integer);
     match *patch {
         Patch::State(code) => (bytes.state_code(code).seal(), State::ALL.into_iter().find(|s| *s as u16 == code)),

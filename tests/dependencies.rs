@@ -9,10 +9,10 @@ mod common;
 use common::*;
 use fmi_sys::fmi2::*;
 use ftc_fmu::fmi2::*;
-use ftc_fmu::fmu::description::{Causality, Kind, Variability, Variable};
+use ftc_fmu::fmu::description::{Causality, Kind, Scalar, Variability};
 
 /// A nearby value `v` accepts, other than `x`.
-fn perturbed(v: &Variable, x: f64) -> Option<f64> {
+fn perturbed(v: &Scalar, x: f64) -> Option<f64> {
     match v.kind {
         Kind::Boolean => Some(if x != 0.0 { 0.0 } else { 1.0 }),
         Kind::Integer => [x + 1.0, x - 1.0].into_iter().find(|y| *y >= v.min && *y <= v.max),
@@ -24,7 +24,7 @@ fn perturbed(v: &Variable, x: f64) -> Option<f64> {
     }
 }
 
-fn set(f: &Fmu, v: &Variable, x: f64) -> fmi2Status {
+fn set(f: &Fmu, v: &Scalar, x: f64) -> fmi2Status {
     let name = [v.name.as_str()];
     match v.kind {
         Kind::Real => f.set_real(&name, &[x]),
@@ -33,7 +33,7 @@ fn set(f: &Fmu, v: &Variable, x: f64) -> fmi2Status {
     }
 }
 
-fn get(f: &Fmu, v: &Variable) -> f64 {
+fn get(f: &Fmu, v: &Scalar) -> f64 {
     let vr = [v.value_reference];
     unsafe {
         match v.kind {
@@ -59,12 +59,12 @@ fn get(f: &Fmu, v: &Variable) -> f64 {
 /// The unknowns that move when each settable known moves, from the state `f` is in: (known,
 /// unknown) value references. `unknowns` says which variables count; `settable` which knowns
 /// this state lets a host set.
-fn observed(f: &Fmu, unknowns: impl Fn(&Variable) -> bool, settable: impl Fn(&Variable) -> bool) -> Vec<(u32, u32)> {
+fn observed(f: &Fmu, unknowns: impl Fn(&Scalar) -> bool, settable: impl Fn(&Scalar) -> bool) -> Vec<(u32, u32)> {
     let d = f.which.description();
     let read_all =
-        || d.variables.iter().filter(|v| unknowns(v)).map(|v| (v.value_reference, get(f, v))).collect::<Vec<_>>();
+        || d.scalars.iter().filter(|v| unknowns(v)).map(|v| (v.value_reference, get(f, v))).collect::<Vec<_>>();
     let mut moved = Vec::new();
-    for known in d.variables.iter().filter(|v| v.causality.known() && settable(v)) {
+    for known in d.scalars.iter().filter(|v| v.causality.known() && settable(v)) {
         let before = read_all();
         let x = get(f, known);
         let Some(y) = perturbed(known, x) else { continue };
@@ -130,7 +130,7 @@ fn configured(which: Which, name: &str, configuration: &[(&str, f64)]) -> Fmu {
 }
 
 fn inputs_off_start(f: &Fmu) {
-    for (k, v) in f.which.description().variables.iter().filter(|v| v.causality == Causality::Input).enumerate() {
+    for (k, v) in f.which.description().scalars.iter().filter(|v| v.causality == Causality::Input).enumerate() {
         assert_eq!(set(f, v, 0.1 + 0.01 * k as f64), OK);
     }
 }
@@ -147,25 +147,25 @@ fn outputs_move_only_with_the_knowns_they_declare() {
             inputs_off_start(&f);
             // Initialization Mode: every parameter can still be set; the initial unknowns are read.
             for (known, unknown) in observed(&f, |v| v.causality.computed(), |_| true) {
-                let u = d.variable(unknown).unwrap();
+                let u = d.scalar(unknown).unwrap();
                 assert!(
                     u.initial_dependencies.knowns.contains(&known),
                     "{which:?} {configuration:?}: the initial {} moves with {}, which its InitialUnknowns entry does not list",
                     u.name,
-                    d.variable(known).unwrap().name
+                    d.scalar(known).unwrap().name
                 );
             }
             assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, OK);
             // At communication points: the first one (before any step: a controller's estimate
             // still follows q there), and one after a few steps. Inputs and tunable parameters.
-            let settable = |v: &Variable| v.causality == Causality::Input || v.variability == Variability::Tunable;
+            let settable = |v: &Scalar| v.causality == Causality::Input || v.variability == Variability::Tunable;
             let mut at_points = observed(&f, |v| v.causality == Causality::Output, settable);
             for k in 0..60 {
                 assert_eq!(f.step(k as f64 * 1e-3, 1e-3), OK, "{}", last_message(&name));
             }
             at_points.extend(observed(&f, |v| v.causality == Causality::Output, settable));
             for (known, unknown) in at_points {
-                let (u, k) = (d.variable(unknown).unwrap(), d.variable(known).unwrap());
+                let (u, k) = (d.scalar(unknown).unwrap(), d.scalar(known).unwrap());
                 assert!(
                     u.dependencies.knowns.contains(&known),
                     "{which:?} {configuration:?}: {} moves with {} at a communication point, which its Outputs entry does not list",
@@ -185,16 +185,16 @@ fn outputs_move_only_with_the_knowns_they_declare() {
         let base = |name: &str| name.split('[').next().unwrap_or(name).to_string();
         let seen: Vec<(String, String)> = seen_inputs
             .iter()
-            .map(|&(k, u)| (base(&d.variable(k).unwrap().name), base(&d.variable(u).unwrap().name)))
+            .map(|&(k, u)| (base(&d.scalar(k).unwrap().name), base(&d.scalar(u).unwrap().name)))
             .collect();
         let thresholds = ["monitor.diverged", "monitor.recovery_time"];
         for u in d
-            .variables
+            .scalars
             .iter()
             .filter(|v| v.causality == Causality::Output && !thresholds.iter().any(|t| v.name.starts_with(t)))
         {
             for &known in u.dependencies.knowns.iter() {
-                let k = d.variable(known).unwrap();
+                let k = d.scalar(known).unwrap();
                 if k.causality == Causality::Input {
                     assert!(
                         seen.contains(&(base(&k.name), base(&u.name))),
@@ -212,9 +212,9 @@ fn outputs_move_only_with_the_knowns_they_declare() {
 fn the_plants_outputs_depend_on_no_input_so_a_two_fmu_loop_has_no_algebraic_loop() {
     for which in [Which::Plant, Which::RobotPlant] {
         let d = which.description();
-        for v in d.variables.iter().filter(|v| v.causality.computed()) {
+        for v in d.scalars.iter().filter(|v| v.causality.computed()) {
             let inputs = |deps: &ftc_fmu::fmu::description::Dependencies| {
-                deps.knowns.iter().filter(|&&k| d.variable(k).unwrap().causality == Causality::Input).count()
+                deps.knowns.iter().filter(|&&k| d.scalar(k).unwrap().causality == Causality::Input).count()
             };
             assert_eq!(inputs(&v.dependencies) + inputs(&v.initial_dependencies), 0, "{which:?} {}", v.name);
         }

@@ -130,7 +130,7 @@ fn size(which: Which, vr: u32) -> usize {
 /// state they claim; serialized through `helper`, another instance of the same model.
 fn crafted(helper: &Fmu, saved: fmi3FMUState, saved_state: State, patch: &Patch) -> (Vec<u8>, Option<State>) {
     let bytes = common::Crafted::open(serialize(helper, saved));
-    let count = |kind: Kind| helper.which.description().variables.iter().filter(|v| v.kind == kind).count();
+    let count = |kind: Kind| helper.which.description().scalars.iter().filter(|v| v.kind == kind).count();
     let integers = count(Kind::Integer);
     match *patch {
         Patch::State(code) => (bytes.state_code(code).seal(), State::ALL.into_iter().find(|s| *s as u16 == code)),

@@ -323,7 +323,7 @@ fn the_fmi3_loop_equals_the_fmi2_loop_bit_for_bit() {
     let mut fmi2 = Vec::new();
     unsafe {
         // FMI 2.0's value reference (the scalar's in the description), not FMI 3.0's.
-        let fault = Which::Plant.description().by_name("fault").unwrap().value_reference;
+        let fault = Which::Plant.description().scalar_named("fault").unwrap().value_reference;
         fmi2SetInteger(p, [fault].as_ptr(), 1, [2].as_ptr());
         for x in [c, p] {
             fmi2SetupExperiment(x, 0, 0.0, 0.0, 0, 0.0);

@@ -13,9 +13,8 @@ mod extremes;
 use common3::*;
 use extremes::{extreme, returns_within, LIVENESS};
 use fmi_sys::fmi3::*;
-use ftc_fmu::fmi3::layout::Layout;
 use ftc_fmu::fmi3::{fmi3GetFloat64, fmi3SetFloat64, Function, State};
-use ftc_fmu::fmu::description::{Causality, Kind, Variability, Variable};
+use ftc_fmu::fmu::description::{Causality, Kind, Scalar, Variability};
 use proptest::prelude::*;
 
 /// Every Float64 variable of the model (arrays whole), read at once, unless the state forbids
@@ -47,10 +46,10 @@ fn assert_no_garbage(f: &Fmu, layout: &Layout, context: &str) {
 }
 
 /// The Real parameters and inputs of the FMI 2.0 description: the scalars the values go to.
-fn settable(which: Which) -> Vec<&'static Variable> {
+fn settable(which: Which) -> Vec<&'static Scalar> {
     which
         .description()
-        .variables
+        .scalars
         .iter()
         .filter(|v| v.kind == Kind::Real && matches!(v.causality, Causality::Parameter | Causality::Input))
         .collect()
@@ -59,7 +58,7 @@ fn settable(which: Which) -> Vec<&'static Variable> {
 /// Whether a variable can still change in Step Mode: an input or a tunable parameter (setting a
 /// fixed parameter there is refused with fmi3Error and ends the instance, so the steps after it
 /// would test nothing).
-fn settable_in_step_mode(v: &Variable) -> bool {
+fn settable_in_step_mode(v: &Scalar) -> bool {
     v.causality == Causality::Input || v.variability == Variability::Tunable
 }
 
@@ -67,7 +66,7 @@ fn settable_in_step_mode(v: &Variable) -> bool {
 /// 2 Step Mode; in Step Mode only variables that can change there) and 0–3 step sizes.
 fn case(which: Which) -> impl Strategy<Value = (Vec<(u32, f64)>, u8, Vec<f64>)> {
     (0u8..3).prop_flat_map(move |phase| {
-        let variables: Vec<&'static Variable> =
+        let variables: Vec<&'static Scalar> =
             settable(which).into_iter().filter(|v| phase < 2 || settable_in_step_mode(v)).collect();
         assert!(!variables.is_empty(), "{which:?} has nothing to set in phase {phase}");
         let assignment = (0..variables.len()).prop_flat_map(move |i| {
@@ -177,7 +176,7 @@ fn setting_one_element_keeps_the_others_of_its_array() {
     let layout = Which::Plant.layout();
     assert_eq!(f.enter(0.0, None), OK);
     let q0 = f.get_f64(&["q0"]);
-    let second = Which::Plant.description().variables.iter().find(|v| v.name == "q0[2]").unwrap();
+    let second = Which::Plant.description().scalars.iter().find(|v| v.name == "q0[2]").unwrap();
     assert_eq!(set(&f, &layout, &[(second.value_reference, 0.25)]), OK, "{}", last_message(&f.name));
     assert_eq!(f.get_f64(&["q0"]), vec![q0[0], 0.25]);
 }

@@ -8,9 +8,9 @@ mod common;
 mod common3;
 
 use common3::*;
-use ftc_fmu::fmi3::layout::Flavour;
 use ftc_fmu::fmi3::*;
 use ftc_fmu::fmu::description::{Causality, Kind};
+use ftc_fmu::fmu::edition::Flavour;
 
 /// Instantiated in this flavour and initialised from t = 0: in Step Mode.
 fn ready(which: Which, flavour: Flavour, name: &str) -> Fmu {

@@ -5,9 +5,9 @@
 //! workload test below.
 
 use fmi_sys::fmi3::*;
-use ftc_fmu::fmi3::layout::{Flavour, Layout};
 use ftc_fmu::fmi3::*;
 use ftc_fmu::fmu::description::ModelDescription;
+use ftc_fmu::fmu::edition::{Edition, Flavour};
 use ftc_fmu::fmu::model::FixedModel;
 use ftc_fmu::models::closed_loop::ArmClosedLoop;
 use ftc_fmu::models::controller::ArmController;
@@ -115,8 +115,8 @@ unsafe fn cycle(guid: &CString, name: &CString, output: u32, input: u32) {
 fn fmi3_lifecycle_cycles() {
     // References looked up by name, as a host reads them from the modelDescription.xml.
     let model = |d: &'static ModelDescription, name: &str, output: &str, input: &str| {
-        let layout = Layout::new(d, Flavour::Arrays);
-        let reference = |variable: &str| layout.by_name(variable).expect(variable).value_reference;
+        let references = d.references(Edition::Fmi3(Flavour::Arrays));
+        let reference = |variable: &str| references.iter().find(|(_, t)| d.name_of(t) == variable).expect(variable).0;
         (CString::new(d.guid.as_str()).unwrap(), CString::new(name).unwrap(), reference(output), reference(input))
     };
     let models = [

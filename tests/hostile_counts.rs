@@ -95,7 +95,7 @@ fn buffer_len(count: usize, honest: usize) -> usize {
 /// The most value references a call may list: each of the model's variables (and, in FMI 3.0,
 /// the independent variable) up to `REPEATS` times.
 fn most_references2(which: W2) -> usize {
-    which.description().variables.len() * REPEATS
+    which.description().scalars.len() * REPEATS
 }
 
 fn most_references3(which: W3) -> usize {

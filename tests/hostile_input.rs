@@ -19,7 +19,7 @@ fn init(f: &Fmu) -> (fmi2Status, fmi2Status) {
 /// Every Real of the model, read at once.
 fn all_reals(f: &Fmu) -> (fmi2Status, Vec<f64>) {
     let names: Vec<&str> =
-        f.which.description().variables.iter().filter(|v| v.kind == Kind::Real).map(|v| v.name.as_str()).collect();
+        f.which.description().scalars.iter().filter(|v| v.kind == Kind::Real).map(|v| v.name.as_str()).collect();
     f.try_get_real(&names)
 }
 
@@ -373,10 +373,10 @@ fn panic_outside_a_call() {
 
 // Extreme floats for every parameter and input of every model ------------------------------------
 
-fn settable(which: Which) -> Vec<&'static ftc_fmu::fmu::description::Variable> {
+fn settable(which: Which) -> Vec<&'static ftc_fmu::fmu::description::Scalar> {
     which
         .description()
-        .variables
+        .scalars
         .iter()
         .filter(|v| v.kind == Kind::Real && matches!(v.causality, Causality::Parameter | Causality::Input))
         .collect()

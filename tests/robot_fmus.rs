@@ -85,7 +85,7 @@ fn the_papers_arm_from_its_urdf_runs_the_loop_of_the_papers_fmus() {
 #[test]
 fn a_robot_has_its_joints_and_the_urdfs_limits() {
     let d = Which::RobotPlant.description();
-    let names: Vec<&str> = d.variables.iter().map(|v| v.name.as_str()).collect();
+    let names: Vec<&str> = d.scalars.iter().map(|v| v.name.as_str()).collect();
     for name in ["q[3]", "tau[3]", "friction.viscous[3]", "incipient.theta[3]", "payload.mass", "gravity[3]"] {
         assert!(names.contains(&name), "{name} missing");
     }

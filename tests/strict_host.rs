@@ -16,7 +16,7 @@ const PATTERNS: [(f64, usize, f64); 4] = [(1e-3, 2000, 2.0), (1.5e-3, 200, 0.3),
 
 /// Inputs to hand over at step k: small, different at every step (a controller sees its q move).
 fn inputs(d: &ModelDescription, k: usize) -> Vec<(u32, f64)> {
-    d.variables
+    d.scalars
         .iter()
         .filter(|v| v.causality == Causality::Input && v.kind == Kind::Real)
         .enumerate()
@@ -25,7 +25,7 @@ fn inputs(d: &ModelDescription, k: usize) -> Vec<(u32, f64)> {
 }
 
 fn outputs(d: &ModelDescription) -> Vec<u32> {
-    d.variables
+    d.scalars
         .iter()
         .filter(|v| v.causality == Causality::Output && v.kind == Kind::Real)
         .map(|v| v.value_reference)
@@ -73,8 +73,8 @@ fn every_fmi2_fmu_runs_every_step_pattern_with_ok_only() {
 fn every_fmi3_fmu_in_both_flavours_runs_every_step_pattern_with_ok_only() {
     use common3::*;
     use fmi_sys::fmi3::*;
-    use ftc_fmu::fmi3::layout::Flavour;
     use ftc_fmu::fmi3::*;
+    use ftc_fmu::fmu::edition::Flavour;
     for (which, flavour) in Which::EVERY.into_iter().flat_map(|w| [(w, Flavour::Arrays), (w, Flavour::Scalars)]) {
         let layout = which.layout_in(flavour);
         let reals = |c: Causality| {

@@ -388,7 +388,7 @@ fn a_chain_from_a_base_link_holds_the_joints_above_it_at_zero() {
     for (role, name) in gravities {
         let description = robot::describe(role, &spec);
         for k in 0..3 {
-            let start = description.by_name(&format!("{name}[{}]", k + 1)).unwrap().start;
+            let start = description.scalar_named(&format!("{name}[{}]", k + 1)).unwrap().start;
             assert!((start - expected[k]).abs() < 1e-12, "{role:?}: {name}[{}] starts at {start}", k + 1);
         }
     }

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="ArmClosedLoop"
-  instantiationToken="{5705efea-7560-8230-9776-313557abea08}"
+  instantiationToken="{58a3ebd1-45c0-474f-80d8-013df12a3f76}"
   description="The ArmController and the ArmPlant wired in one FMU (plant q to controller q, controller tau to plant tau), stepped together at the controller's sample period inside each communication step"
   author="ftc-fmu"
   version="0.1.0"

@@ -6,29 +6,32 @@
 
 use super::logger::Fmi2Sink;
 use super::state::{Function, State};
-use crate::fmu::c_arrays::{list, slice, slice_mut};
-use crate::fmu::instance::{Dialect, Failure, Outcome, Slave};
+use crate::fmu::c_arrays::{list, slice, slice_mut, CArray, CArrayMut};
+use crate::fmu::edition::Edition;
+use crate::fmu::instance::{Booleans, BooleansMut, Component, Dialect, Failure, Host, Named, Outcome, Slave};
 use crate::fmu::logger::{Logger, CATEGORIES};
 use crate::fmu::panics;
-use crate::fmu::shell::{self, Hosted, StateNames};
+use crate::fmu::shell::{self, StateNames};
 use crate::fmu::status::Status;
-use crate::models::entry::Component;
 use crate::models::registry;
 use fmi_sys::fmi2::*;
 use std::ffi::{c_char, CStr};
 use std::ptr;
 use std::sync::Arc;
 
-const FMI2: Dialect =
-    Dialect { prefix: "fmi2", types: ["Real", "Integer", "Boolean"], sets_stop_time: "fmi2SetupExperiment" };
-const STATE_NAMES: StateNames = StateNames { argument: "FMUstate", token: "GUID" };
-
-/// What an `fmi2Component` points to: a [`Component`].
-impl Hosted for Component {
-    fn slave(&mut self) -> &mut dyn Slave {
-        &mut **self
-    }
+/// FMI 2.0 names every scalar by its own value reference.
+fn scalar(n: &Named) -> String {
+    format!("{} (value reference {})", n.name, n.value_reference)
 }
+
+const FMI2: Dialect = Dialect {
+    prefix: "fmi2",
+    types: ["Real", "Integer", "Boolean"],
+    sets_stop_time: "fmi2SetupExperiment",
+    scalar,
+    unknown: "",
+};
+const STATE_NAMES: StateNames = StateNames { argument: "FMUstate", token: "GUID" };
 
 /// One FMI 2.0 call on an instance (see [`shell::call`]).
 ///
@@ -156,7 +159,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let resources = (!fmu_resource_location.is_null())
             .then(|| CStr::from_ptr(fmu_resource_location).to_bytes())
             .and_then(resource_path);
-        match registry::instantiate(&guid, resources.as_deref(), logger.clone(), &FMI2) {
+        let host = Host { logger: logger.clone(), dialect: &FMI2, edition: Edition::Fmi2 };
+        match registry::instantiate(&guid, resources.as_deref(), host) {
             Ok(component) => Some(Box::into_raw(Box::new(component)) as fmi2Component),
             Err(why) => refuse(why),
         }
@@ -251,42 +255,43 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 /// The host's value references, refused unread where they are more than any list of this model's
 /// variables needs (n counts the values too).
 unsafe fn references<'a>(s: &dyn Slave, vr: *const u32, n: usize) -> Result<&'a [u32], Failure> {
-    list(vr, n, s.description().variables.len(), "this model's variables", "vr[]")
+    list(vr, n, s.references().len(), "this model's variables", "vr[]")
 }
 
-/// fmi2Get{Real, Integer, Boolean} and fmi2Set{…}: the host's arrays of n elements each, read
-/// and written element by element, nothing allocated.
+/// fmi2Get{Real, Integer, Boolean} and fmi2Set{…}: FMI 2.0's calls are the neutral layer's with
+/// one value per value reference (`nvr` of each); `$wrap` makes the neutral layer's argument of
+/// the host's array.
 macro_rules! accessors {
     ($($get:ident, $set:ident: $t:ty, $get_fn:ident, $set_fn:ident, $slave_get:ident, $slave_set:ident,
-       |$x:ident| $to_host:expr, |$h:ident| $from_host:expr;)*) => {$(
+       $wrap_mut:path, $wrap:path;)*) => {$(
         #[no_mangle]
         pub unsafe extern "C" fn $get(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut $t) -> fmi2Status {
             call(c, Function::$get_fn, || format!("(nvr={n})"), |s| {
-                let (vr, out) = (references(s, vr, n)?, slice_mut(value, n, "value[]")?);
-                let mut out = out.iter_mut();
-                s.$slave_get(&mut vr.iter().copied(), &mut |$x| {
-                    if let Some(o) = out.next() {
-                        *o = $to_host;
-                    }
-                })
+                let vr = references(s, vr, n)?;
+                s.$slave_get(vr, $wrap_mut(CArrayMut::new(value, n, "value[]")))
             })
         }
 
         #[no_mangle]
         pub unsafe extern "C" fn $set(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const $t) -> fmi2Status {
             call(c, Function::$set_fn, || format!("(nvr={n})"), |s| {
-                let (vr, values) = (references(s, vr, n)?, slice(value, n, "value[]")?);
-                s.$slave_set(&mut vr.iter().copied().zip(values.iter().map(|&$h| $from_host)))
+                let vr = references(s, vr, n)?;
+                s.$slave_set(vr, $wrap(CArray::new(value, n, "value[]")))
             })
         }
     )*};
 }
 
+/// The array itself, for the kinds whose host type is the neutral layer's.
+fn same<T>(array: T) -> T {
+    array
+}
+
 accessors! {
-    fmi2GetReal, fmi2SetReal: fmi2Real, GetReal, SetReal, get_real, set_real, |x| x, |h| h;
-    fmi2GetInteger, fmi2SetInteger: fmi2Integer, GetInteger, SetInteger, get_integer, set_integer, |x| x, |h| h;
-    // C truth: any non-zero fmi2Boolean is fmi2True.
-    fmi2GetBoolean, fmi2SetBoolean: fmi2Boolean, GetBoolean, SetBoolean, get_boolean, set_boolean, |x| x as fmi2Boolean, |h| h != 0;
+    fmi2GetReal, fmi2SetReal: fmi2Real, GetReal, SetReal, get_real, set_real, same, same;
+    fmi2GetInteger, fmi2SetInteger: fmi2Integer, GetInteger, SetInteger, get_integer, set_integer, same, same;
+    // fmi2Boolean is a C int: any non-zero one is fmi2True.
+    fmi2GetBoolean, fmi2SetBoolean: fmi2Boolean, GetBoolean, SetBoolean, get_boolean, set_boolean, BooleansMut::Int, Booleans::Int;
 }
 
 /// The models have no String variables: no reference is one.
@@ -625,5 +630,23 @@ pub mod testing {
     /// `c` is NULL or a live pointer from `fmi2Instantiate`.
     pub unsafe fn guarded(c: fmi2Component, function: Function, body: impl FnOnce() -> Status) -> fmi2Status {
         call(c, function, String::new, |_| Ok(body()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmu::instance::Instance;
+    use crate::fmu::model::FixedModel;
+    use crate::models::controller::ArmController;
+
+    #[test]
+    fn refusals_name_a_scalar_by_its_fmi2_value_reference() {
+        let d = ArmController::description();
+        let host = Host { logger: Logger::new(None, c"rendering", false), dialect: &FMI2, edition: Edition::Fmi2 };
+        let mut f = Instance::<ArmController>::new(host, d, ()).unwrap();
+        let q2 = d.scalar_named("q[2]").unwrap().value_reference;
+        let refusal = f.set_real(&[q2], CArray::from(&[f64::NAN][..])).unwrap_err().message;
+        assert_eq!(refusal, format!("q[2] (value reference {q2}) = NaN is not a finite number"));
     }
 }

@@ -1,21 +1,22 @@
 //! The exported FMI 3.0 functions: the C signatures, each a thin shell around
 //! [`shell::call`](crate::fmu::shell::call), which holds the state machine, logging and panic
-//! containment for both FMI versions. Here: the argument checks, FMI 3.0 value references
-//! (arrays) onto the scalars of the value layer, and the functions these FMUs refuse, written by
-//! macro. Their safety contract is the FMI 3.0 standard's: pointers as the standard defines them.
+//! containment for both FMI versions. Here: the argument checks and the calls into the neutral
+//! layer, whose get and set are FMI 3.0's (value references, values, nValues), and the functions
+//! these FMUs refuse, written by macro. Their safety contract is the FMI 3.0 standard's: pointers
+//! as the standard defines them.
 #![allow(clippy::missing_safety_doc)]
 
-use super::layout::{type_name, Flavour, Layout, TIME, TIME_NAME};
 use super::logger::Fmi3Sink;
 use super::state::{self, Function, State};
-use crate::fmu::c_arrays::{list, slice, slice_mut};
-use crate::fmu::description::Kind;
-use crate::fmu::instance::{Dialect, Failure, Outcome, Slave};
+use crate::fmu::c_arrays::{list, CArray, CArrayMut};
+use crate::fmu::description::Causality;
+use crate::fmu::edition::{Edition, Flavour};
+use crate::fmu::instance::{Booleans, BooleansMut, Component, Dialect, Failure, Host, Named, Outcome, Slave};
 use crate::fmu::logger::{LogSink, Logger, CATEGORIES};
 use crate::fmu::panics;
-use crate::fmu::shell::{self, Hosted, StateNames};
+use crate::fmu::shell::{self, StateNames};
 use crate::fmu::status::Status;
-use crate::models::entry::Component;
+use crate::fmu::xml::fmi3::type_name;
 use crate::models::registry;
 use fmi_sys::fmi3::*;
 use std::ffi::{c_char, CStr};
@@ -23,21 +24,24 @@ use std::path::PathBuf;
 use std::ptr;
 use std::sync::Arc;
 
-const FMI3: Dialect =
-    Dialect { prefix: "fmi3", types: ["Float64", "Int32", "Boolean"], sets_stop_time: "fmi3EnterInitializationMode" };
-const STATE_NAMES: StateNames = StateNames { argument: "FMUState", token: "instantiationToken" };
-
-/// What an `fmi3Instance` points to: the model's instance and its variables as FMI 3.0 sees them.
-struct Instance {
-    slave: Component,
-    layout: Arc<Layout>,
-}
-
-impl Hosted for Instance {
-    fn slave(&mut self) -> &mut dyn Slave {
-        &mut *self.slave
+/// FMI 3.0 names an array's element by its place in the array and the array's value reference,
+/// and any other scalar by its own.
+fn scalar(n: &Named) -> String {
+    if n.array {
+        format!("{} (element {} of {}, value reference {})", n.name, n.element, n.variable, n.value_reference)
+    } else {
+        format!("{} (value reference {})", n.name, n.value_reference)
     }
 }
+
+const FMI3: Dialect = Dialect {
+    prefix: "fmi3",
+    types: ["Float64", "Int32", "Boolean"],
+    sets_stop_time: "fmi3EnterInitializationMode",
+    scalar,
+    unknown: "; in FMI 3.0 an array is one variable, with one value reference for all its elements",
+};
+const STATE_NAMES: StateNames = StateNames { argument: "FMUState", token: "instantiationToken" };
 
 /// One FMI 3.0 call on an instance (see [`shell::call`]).
 ///
@@ -47,15 +51,9 @@ unsafe fn call(
     instance: fmi3Instance,
     function: Function,
     describe: impl FnOnce() -> String,
-    body: impl FnOnce(&mut Instance) -> Outcome,
+    body: impl FnOnce(&mut dyn Slave) -> Outcome,
 ) -> fmi3Status {
-    // Every refusal in FMI 3.0 value references, whichever layer wrote it (values set, restored
-    // states, initialisation's checks).
-    let in_fmi3_terms = |inst: &mut Instance| {
-        let outcome = body(inst);
-        outcome.map_err(|f| Failure { status: f.status, message: inst.layout.in_fmi3_terms(&f.message) })
-    };
-    shell::call::<Instance, Function>(instance, function, describe, in_fmi3_terms) as fmi3Status
+    shell::call::<Component, Function>(instance, function, describe, |c| body(&mut **c)) as fmi3Status
 }
 
 /// An output argument, refusing NULL.
@@ -73,202 +71,27 @@ fn allowed_nowhere(function: Function) -> Outcome {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Value references: FMI 3.0 variables onto the scalars of the value layer
+// Value references
 
 /// The host's value references, refused unread where they are more than any list of this model's
 /// variables (the independent variable too) needs.
-unsafe fn references<'a>(inst: &Instance, vr: *const u32, n: usize) -> Result<&'a [u32], Failure> {
-    list(vr, n, inst.layout.variables.len() + 1, "this model's variables", "valueReferences[]")
-}
-
-/// What a value reference names for a call serving `kind`, checked: a known FMI 3.0 variable (or
-/// the independent variable) of that type, readable or settable in this state.
-enum Target<'l> {
-    Time,
-    Variable(&'l super::layout::Fmi3Variable<'static>),
-}
-
-fn unknown(model: &str, vr: u32) -> Failure {
-    Failure::error(format!(
-        "unknown value reference {vr} (the model {model} has no such variable; in FMI 3.0 an array is one variable, \
-         with one value reference for all its elements)"
-    ))
-}
-
-fn target<'l>(inst: &'l Instance, vr: u32, kind: Kind, set: bool) -> Result<Target<'l>, Failure> {
-    let layout = &inst.layout;
-    let (name, found) = if vr == TIME {
-        (TIME_NAME, Kind::Real)
-    } else {
-        let v = layout.get(vr).ok_or_else(|| unknown(&inst.slave.description().model_identifier, vr))?;
-        (v.name, v.kind())
-    };
-    if type_name(found) != type_name(kind) {
-        let t = type_name(found);
-        return Err(Failure::error(format!(
-            "value reference {vr} ({name}) is of type {t}, not {}: use fmi3Get{t}/fmi3Set{t} for it",
-            type_name(kind)
-        )));
-    }
-    if vr == TIME {
-        if set {
-            return Err(Failure::error(format!(
-                "cannot set {name} (value reference {vr}): it is the independent variable, which fmi3DoStep advances"
-            )));
-        }
-        return Ok(Target::Time);
-    }
-    let v = layout.get(vr).expect("found above");
-    if !set && v.computed() && inst.slave.state() == State::Instantiated {
-        return Err(Failure::error(format!(
-            "{name} (value reference {vr}) has no value before fmi3EnterInitializationMode: it is computed by the FMU ({:?}) and has no start value",
-            v.causality()
-        )));
-    }
-    Ok(Target::Variable(v))
-}
-
-/// How many values the references `vrs` hold, each checked for `kind` (and, with `set`, for
-/// being settable), and whether the independent variable is among them: counted before any of
-/// the host's values is touched, and nothing allocated, whatever the host announces.
-fn count(inst: &Instance, vrs: &[u32], n_values: usize, kind: Kind, set: bool) -> Result<bool, Failure> {
-    let mut expected = 0usize;
-    let (mut time, mut array) = (false, None);
-    for &vr in vrs {
-        match target(inst, vr, kind, set)? {
-            Target::Time => {
-                time = true;
-                expected += 1;
-            }
-            Target::Variable(v) => {
-                if v.array && array.is_none() {
-                    array = Some(v);
-                }
-                expected += v.size();
-            }
-        }
-    }
-    if expected != n_values {
-        let hint = array
-            .map(|a| format!(" (an array counts all its elements: {} has {})", a.name, a.size()))
-            .unwrap_or_default();
-        return Err(Failure::error(format!(
-            "expects {expected} values for these value references, got {n_values}{hint}"
-        )));
-    }
-    Ok(time)
-}
-
-/// The scalar value references behind FMI 3.0 ones (none of them the independent variable), in
-/// order, made on the fly.
-struct Scalars<'a> {
-    layout: &'a Layout,
-    references: std::slice::Iter<'a, u32>,
-    elements: std::slice::Iter<'a, &'static crate::fmu::description::Variable>,
-    remaining: usize,
-}
-
-impl<'a> Scalars<'a> {
-    fn new(layout: &'a Layout, vrs: &'a [u32], count: usize) -> Self {
-        Scalars { layout, references: vrs.iter(), elements: [].iter(), remaining: count }
-    }
-}
-
-impl Iterator for Scalars<'_> {
-    type Item = u32;
-    fn next(&mut self) -> Option<u32> {
-        loop {
-            if let Some(e) = self.elements.next() {
-                self.remaining -= 1;
-                return Some(e.value_reference);
-            }
-            let vr = self.references.next()?;
-            self.elements = self.layout.get(*vr).expect("counted").elements.iter();
-        }
-    }
-    fn size_hint(&self) -> (usize, Option<usize>) {
-        (self.remaining, Some(self.remaining))
-    }
-}
-
-impl ExactSizeIterator for Scalars<'_> {}
-
-/// fmi3Get{Float64, Int32, Boolean}: the values of the variables `vrs` into the host's array
-/// (`values`, `nValues`), element by element; `time` gives the independent variable's value.
-unsafe fn get_values<T: Copy, H: Copy>(
-    inst: &mut Instance,
-    vrs: &[u32],
-    (values, n_values): (*mut H, usize),
-    kind: Kind,
-    read: impl Fn(&mut dyn Slave, &mut dyn Iterator<Item = u32>, &mut dyn FnMut(T)) -> Outcome,
-    to_host: impl Fn(T) -> H,
-    time: impl Fn(f64) -> H,
-) -> Outcome {
-    let with_time = count(inst, vrs, n_values, kind, false)?;
-    let values = slice_mut(values, n_values, "values[]")?;
-    let layout = inst.layout.clone();
-    if !with_time {
-        let mut out = values.iter_mut();
-        let mut put = |x: T| {
-            if let Some(o) = out.next() {
-                *o = to_host(x);
-            }
-        };
-        return read(&mut *inst.slave, &mut Scalars::new(&layout, vrs, n_values), &mut put);
-    }
-    // The independent variable among them: variable by variable.
-    let mut at = 0;
-    for &vr in vrs {
-        if vr == TIME {
-            values[at] = time(inst.slave.time());
-            at += 1;
-            continue;
-        }
-        let v = layout.get(vr).expect("counted");
-        let mut out = values[at..at + v.size()].iter_mut();
-        let mut put = |x: T| {
-            if let Some(o) = out.next() {
-                *o = to_host(x);
-            }
-        };
-        let mut elements = v.elements.iter().map(|e| e.value_reference);
-        read(&mut *inst.slave, &mut elements, &mut put)?;
-        at += v.size();
-    }
-    Ok(Status::Ok)
-}
-
-/// fmi3Set{Float64, Int32, Boolean}: all values or none (the value layer sets transactionally).
-unsafe fn set_values<T: Copy, H: Copy>(
-    inst: &mut Instance,
-    vrs: &[u32],
-    values: *const H,
-    n_values: usize,
-    kind: Kind,
-    write: impl Fn(&mut dyn Slave, &mut dyn ExactSizeIterator<Item = (u32, T)>) -> Outcome,
-    from_host: impl Fn(H) -> T,
-) -> Outcome {
-    count(inst, vrs, n_values, kind, true)?;
-    let values = slice(values, n_values, "values[]")?;
-    let layout = inst.layout.clone();
-    let mut pairs = Scalars::new(&layout, vrs, n_values).zip(values.iter().map(|&h| from_host(h)));
-    write(&mut *inst.slave, &mut pairs)
+unsafe fn references<'a>(s: &dyn Slave, vr: *const u32, n: usize) -> Result<&'a [u32], Failure> {
+    list(vr, n, s.references().len(), "this model's variables", "valueReferences[]")
 }
 
 /// The accessors of the types these models have no variables of: a no-op without value
 /// references, else an error naming the first. The host's values are never touched.
-fn no_such_type(inst: &Instance, type_: &str, vrs: &[u32], n_values: usize) -> Outcome {
-    let layout = &inst.layout;
+fn no_such_type(s: &dyn Slave, type_: &str, vrs: &[u32], n_values: usize) -> Outcome {
     if let Some(&vr) = vrs.first() {
-        let what = if vr == TIME {
+        let what = if let Some(target) = s.references().get(vr) {
+            let (name, t) = (s.description().name_of(target), type_name(target.kind));
+            let use_ = match target.causality {
+                // The independent variable is only read.
+                Causality::Independent => format!("fmi3Get{t}"),
+                _ => format!("fmi3Get{t}/fmi3Set{t}"),
+            };
             format!(
-                "value reference {vr} ({TIME_NAME}) is of type Float64, and these models have no {type_} variables (use fmi3GetFloat64 for it)"
-            )
-        } else if let Some(v) = layout.get(vr) {
-            let t = v.type_name();
-            format!(
-                "value reference {vr} ({}) is of type {t}, and these models have no {type_} variables (use fmi3Get{t}/fmi3Set{t} for it)",
-                v.name
+                "value reference {vr} ({name}) is of type {t}, and these models have no {type_} variables (use {use_} for it)"
             )
         } else {
             format!("unknown value reference {vr}: these models have no {type_} variables")
@@ -282,13 +105,13 @@ fn no_such_type(inst: &Instance, type_: &str, vrs: &[u32], n_values: usize) -> O
 }
 
 /// The Clock functions: a no-op without value references, else an error naming the first.
-fn no_clocks(inst: &Instance, vrs: &[u32]) -> Outcome {
+fn no_clocks(s: &dyn Slave, vrs: &[u32]) -> Outcome {
     match vrs.first() {
         None => Ok(Status::Ok),
-        Some(&vr) => match inst.layout.get(vr) {
-            Some(v) => Err(Failure::error(format!(
+        Some(&vr) => match s.references().get(vr) {
+            Some(t) => Err(Failure::error(format!(
                 "value reference {vr} ({}) is no Clock: these models have no Clocks",
-                v.name
+                s.description().name_of(t)
             ))),
             None => Err(Failure::error(format!("unknown value reference {vr}: these models have no Clocks"))),
         },
@@ -380,11 +203,9 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
         let token = CStr::from_ptr(instantiation_token).to_string_lossy();
         let (guid, flavour) = Flavour::of_token(&token);
         let resources = resource_folder(resource_path);
-        match registry::instantiate(guid, resources.as_deref(), logger.clone(), &FMI3) {
-            Ok(slave) => {
-                let layout = Layout::of(slave.description(), flavour);
-                Some(Box::into_raw(Box::new(Instance { slave, layout })) as fmi3Instance)
-            }
+        let host = Host { logger: logger.clone(), dialect: &FMI3, edition: Edition::Fmi3(flavour) };
+        match registry::instantiate(guid, resources.as_deref(), host) {
+            Ok(component) => Some(Box::into_raw(Box::new(component)) as fmi3Instance),
             Err(why) => refuse(format!("instantiationToken: {why}")),
         }
     });
@@ -461,7 +282,7 @@ pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
     let status = call(instance, Function::FreeInstance, String::new, |_| Ok(Status::Ok));
     if status == fmi3Status_fmi3OK {
         // The host's logger and environment may be gone now: dropping logs nothing.
-        let _ = panics::contain(|| drop(Box::from_raw(instance as *mut Instance)));
+        let _ = panics::contain(|| drop(Box::from_raw(instance as *mut Component)));
     }
 }
 
@@ -486,10 +307,7 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
                 }
                 texts.push(CStr::from_ptr(p).to_string_lossy().into_owned());
             }
-            s.slave
-                .logger_mut()
-                .set_debug_logging(logging_on, texts.iter().map(String::as_str))
-                .map_err(Failure::error)?;
+            s.logger_mut().set_debug_logging(logging_on, texts.iter().map(String::as_str)).map_err(Failure::error)?;
             Ok(Status::Ok)
         },
     )
@@ -513,34 +331,34 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
     call(instance, Function::EnterInitializationMode, describe, |s| {
         // The tolerance is ignored, as a co-simulation FMU may: the plant's RK4 substeps and the
         // controller's ticks have fixed sizes.
-        s.slave.setup_experiment(start_time, stop_time_defined.then_some(stop_time))?;
-        s.slave.enter_initialization_mode()
+        s.setup_experiment(start_time, stop_time_defined.then_some(stop_time))?;
+        s.enter_initialization_mode()
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status {
-    call(instance, Function::ExitInitializationMode, String::new, |s| s.slave.exit_initialization_mode())
+    call(instance, Function::ExitInitializationMode, String::new, |s| s.exit_initialization_mode())
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {
-    call(instance, Function::Terminate, String::new, |s| s.slave.terminate())
+    call(instance, Function::Terminate, String::new, |s| s.terminate())
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
-    call(instance, Function::Reset, String::new, |s| s.slave.reset())
+    call(instance, Function::Reset, String::new, |s| s.reset())
 }
 
 // ---------------------------------------------------------------------------------------------
 // Getting and setting values: Float64, Int32 and Boolean variables exist
 
-/// The getters and setters of the types these models have variables of: the buffer read or
-/// written as `$c` and each value converted between it and the neutral layer's type.
+/// The getters and setters of the types these models have variables of: the neutral layer's own
+/// calls; `$wrap` makes its argument of the host's array.
 macro_rules! variables_of_type {
-    ($($get:ident / $get_fn:ident, $set:ident / $set_fn:ident: $t:ty as $c:ty, $kind:expr,
-       $getter:ident -> $to_c:expr, $blank:expr, $setter:ident <- $from_c:expr;)*) => {$(
+    ($($get:ident / $get_fn:ident, $set:ident / $set_fn:ident: $t:ty as $c:ty,
+       $getter:ident <- $wrap_mut:path, $setter:ident <- $wrap:path;)*) => {$(
         #[no_mangle]
         // The cast is to the type itself except for Boolean, where it is the point.
         #[allow(clippy::unnecessary_cast)]
@@ -553,7 +371,7 @@ macro_rules! variables_of_type {
         ) -> fmi3Status {
             call(instance, Function::$get_fn, || format!("(nValueReferences={n}, nValues={n_values})"), |s| {
                 let vr = references(s, vr, n)?;
-                get_values(s, vr, (values as *mut $c, n_values), $kind, |s, r, o| s.$getter(r, o), $to_c, $blank)
+                s.$getter(vr, $wrap_mut(CArrayMut::new(values as *mut $c, n_values, "values[]")))
             })
         }
 
@@ -568,21 +386,24 @@ macro_rules! variables_of_type {
         ) -> fmi3Status {
             call(instance, Function::$set_fn, || format!("(nValueReferences={n}, nValues={n_values})"), |s| {
                 let vr = references(s, vr, n)?;
-                set_values(s, vr, values as *const $c, n_values, $kind, |s, p| s.$setter(p), $from_c)
+                s.$setter(vr, $wrap(CArray::new(values as *const $c, n_values, "values[]")))
             })
         }
     )*};
 }
 
+/// The array itself, for the kinds whose host type is the neutral layer's.
+fn same<T>(array: T) -> T {
+    array
+}
+
 variables_of_type! {
-    fmi3GetFloat64 / GetFloat64, fmi3SetFloat64 / SetFloat64: fmi3Float64 as f64, Kind::Real,
-        get_real -> |x| x, |t| t, set_real <- |x| x;
-    fmi3GetInt32 / GetInt32, fmi3SetInt32 / SetInt32: fmi3Int32 as i32, Kind::Integer,
-        get_integer -> |x| x, |t| t as i32, set_integer <- |x| x;
+    fmi3GetFloat64 / GetFloat64, fmi3SetFloat64 / SetFloat64: fmi3Float64 as f64, get_real <- same, set_real <- same;
+    fmi3GetInt32 / GetInt32, fmi3SetInt32 / SetInt32: fmi3Int32 as i32, get_integer <- same, set_integer <- same;
     // fmi3Boolean is C's bool: written as bytes 0 or 1, read as bytes with any non-zero one true
     // (a C bool from a careless host is no Rust bool).
-    fmi3GetBoolean / GetBoolean, fmi3SetBoolean / SetBoolean: fmi3Boolean as u8, Kind::Boolean,
-        get_boolean -> |b| b as u8, |_| 0, set_boolean <- |b| b != 0;
+    fmi3GetBoolean / GetBoolean, fmi3SetBoolean / SetBoolean: fmi3Boolean as u8,
+        get_boolean <- BooleansMut::Byte, set_boolean <- Booleans::Byte;
 }
 
 /// The getters and setters of the types these models have no variables of: a no-op without
@@ -724,23 +545,23 @@ no_clock_functions! {
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3GetFMUState(instance: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
-    call(instance, Function::GetFMUState, String::new, |s| shell::save_state(&*s.slave, state, &STATE_NAMES))
+    call(instance, Function::GetFMUState, String::new, |s| shell::save_state(s, state, &STATE_NAMES))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SetFMUState(instance: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
     call(instance, Function::SetFMUState, String::new, |s| {
-        shell::restore_state(&mut *s.slave, state, &STATE_NAMES)?;
+        shell::restore_state(s, state, &STATE_NAMES)?;
         // A state serialized by the FMI 2.0 interface of the same model may hold an FMI 2.0 state.
-        let restored = s.slave.state();
-        s.slave.set_state(state::from_saved(restored));
+        let restored = s.state();
+        s.set_state(state::from_saved(restored));
         Ok(Status::Ok)
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3FreeFMUState(instance: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
-    call(instance, Function::FreeFMUState, String::new, |s| shell::free_state(&*s.slave, state, &STATE_NAMES))
+    call(instance, Function::FreeFMUState, String::new, |s| shell::free_state(s, state, &STATE_NAMES))
 }
 
 #[no_mangle]
@@ -751,7 +572,7 @@ pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
 ) -> fmi3Status {
     call(instance, Function::SerializedFMUStateSize, String::new, |s| {
         let size = out(size, "size")?;
-        *size = shell::serialized(&*s.slave, state, &STATE_NAMES)?.len();
+        *size = shell::serialized(s, state, &STATE_NAMES)?.len();
         Ok(Status::Ok)
     })
 }
@@ -767,7 +588,7 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
         instance,
         Function::SerializeFMUState,
         || format!("(size={size})"),
-        |s| shell::serialize_into(&*s.slave, state, bytes, size, &STATE_NAMES, "fmi3SerializedFMUStateSize"),
+        |s| shell::serialize_into(s, state, bytes, size, &STATE_NAMES, "fmi3SerializedFMUStateSize"),
     )
 }
 
@@ -782,7 +603,7 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
         instance,
         Function::DeserializeFMUState,
         || format!("(size={size})"),
-        |s| shell::deserialize_into(&*s.slave, bytes, size, state, &STATE_NAMES),
+        |s| shell::deserialize_into(s, bytes, size, state, &STATE_NAMES),
     )
 }
 
@@ -879,10 +700,10 @@ pub unsafe extern "C" fn fmi3DoStep(
             let terminate = out(terminate_simulation, "terminateSimulation")?;
             let early = out(early_return, "earlyReturn")?;
             let last = out(last_successful_time, "lastSuccessfulTime")?;
-            let outcome = s.slave.do_step(t, h);
+            let outcome = s.do_step(t, h);
             // No events, no request to stop, never early; the FMU's time: t + h after a step, the
             // time it kept (t) after a refused one.
-            (*event, *terminate, *early, *last) = (false, false, false, s.slave.time());
+            (*event, *terminate, *early, *last) = (false, false, false, s.time());
             outcome
         },
     )
@@ -978,7 +799,7 @@ pub mod testing {
     /// # Safety
     /// `instance` is a live pointer from `fmi3InstantiateCoSimulation`.
     pub unsafe fn state(instance: fmi3Instance) -> State {
-        (*(instance as *mut Instance)).slave.state()
+        (*(instance as *mut Component)).state()
     }
 
     /// Runs `body` inside the wrapper every exported function uses, as `function` would.
@@ -987,5 +808,50 @@ pub mod testing {
     /// `instance` is NULL or a live pointer from `fmi3InstantiateCoSimulation`.
     pub unsafe fn guarded(instance: fmi3Instance, function: Function, body: impl FnOnce() -> Status) -> fmi3Status {
         call(instance, function, String::new, |_| Ok(body()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmu::instance::Instance;
+    use crate::fmu::model::FixedModel;
+    use crate::models::controller::ArmController;
+
+    /// An ArmController instance as a host of `flavour` loads it, and a value reference by name.
+    fn controller(flavour: Flavour) -> (Instance<ArmController>, impl Fn(&str) -> u32) {
+        let (d, edition) = (ArmController::description(), Edition::Fmi3(flavour));
+        let host = Host { logger: Logger::new(None, c"rendering", false), dialect: &FMI3, edition };
+        let instance = Instance::<ArmController>::new(host, d, ()).unwrap();
+        let references = d.references(edition);
+        let vr = move |name: &str| references.iter().find(|(_, t)| d.name_of(t) == name).unwrap().0;
+        (instance, vr)
+    }
+
+    fn refusal(instance: &mut Instance<ArmController>, vrs: &[u32], values: &[f64]) -> String {
+        instance.set_real(vrs, CArray::from(values)).unwrap_err().message
+    }
+
+    #[test]
+    fn refusals_name_an_array_element_by_its_place_and_the_arrays_value_reference() {
+        let (mut f, vr) = controller(Flavour::Arrays);
+        assert_eq!(
+            refusal(&mut f, &[vr("q")], &[0.0, f64::NAN]),
+            format!("q[2] (element 2 of q, value reference {}) = NaN is not a finite number", vr("q"))
+        );
+        assert_eq!(
+            refusal(&mut f, &[vr("kp")], &[-1.0]),
+            format!("kp (value reference {}) = -1 lies outside its declared range [0, inf]", vr("kp"))
+        );
+    }
+
+    #[test]
+    fn refusals_in_the_scalar_flavour_name_each_element_by_its_own_value_reference() {
+        let (mut f, vr) = controller(Flavour::Scalars);
+        assert_eq!(
+            refusal(&mut f, &[vr("q[1]"), vr("q[2]")], &[0.0, f64::NAN]),
+            format!("q[2] (value reference {}) = NaN is not a finite number", vr("q[2]"))
+        );
+        assert_eq!(vr("q[2]"), vr("q[1]") + 1, "every element its own value reference");
     }
 }

@@ -4,11 +4,9 @@
 //! fmi3InstantiateCoSimulation with the same GUID as FMI 2.0's fmi2Instantiate.
 //!
 //! - [`state`]: the calling-sequence table of FMI 3.0 co-simulation.
-//! - [`layout`]: the model's variables as FMI 3.0 arrays and value references.
 //! - [`logger`]: the host's logMessage callback.
 
 mod exports;
-pub mod layout;
 pub mod logger;
 pub mod state;
 

@@ -1,6 +1,7 @@
 //! C arrays handed over by a host, as slices: the same checks for every FMI shell.
 
-use super::instance::Failure;
+use super::status::Failure;
+use std::marker::PhantomData;
 
 /// Why a C array of n elements at p cannot be a slice: NULL while holding elements, or a
 /// count no array in memory can have.
@@ -56,4 +57,84 @@ pub unsafe fn list<'a, T>(p: *const T, n: usize, things: usize, of: &str, what: 
         )));
     }
     slice(p, n, what)
+}
+
+/// A host's C array of values (FMI 3.0's `values` and `nValues`, FMI 2.0's `value` and `nvr`),
+/// handed to the neutral layer unread: the count the value references hold is checked before it
+/// becomes a slice, so that an absurd count is refused as a wrong count, never dereferenced.
+#[derive(Debug, Clone, Copy)]
+pub struct CArray<'a, T> {
+    pointer: *const T,
+    len: usize,
+    what: &'static str,
+    life: PhantomData<&'a [T]>,
+}
+
+impl<'a, T> CArray<'a, T> {
+    /// The array of `len` values at `pointer`, named `what` in messages.
+    ///
+    /// # Safety
+    /// `pointer` points to `len` readable values that live for `'a`, or is NULL, or `len` is 0.
+    pub unsafe fn new(pointer: *const T, len: usize, what: &'static str) -> Self {
+        CArray { pointer, len, what, life: PhantomData }
+    }
+
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// The values, refusing NULL when there must be some.
+    pub fn slice(self) -> Result<&'a [T], Failure> {
+        // SAFETY: as `new` was promised.
+        unsafe { slice(self.pointer, self.len, self.what) }
+    }
+}
+
+impl<'a, T> From<&'a [T]> for CArray<'a, T> {
+    fn from(values: &'a [T]) -> Self {
+        CArray { pointer: values.as_ptr(), len: values.len(), what: "values[]", life: PhantomData }
+    }
+}
+
+/// A host's C array to write values into, as [`CArray`].
+#[derive(Debug)]
+pub struct CArrayMut<'a, T> {
+    pointer: *mut T,
+    len: usize,
+    what: &'static str,
+    life: PhantomData<&'a mut [T]>,
+}
+
+impl<'a, T> CArrayMut<'a, T> {
+    /// The array of `len` values at `pointer`, named `what` in messages.
+    ///
+    /// # Safety
+    /// `pointer` points to `len` writable values that live for `'a`, or is NULL, or `len` is 0.
+    pub unsafe fn new(pointer: *mut T, len: usize, what: &'static str) -> Self {
+        CArrayMut { pointer, len, what, life: PhantomData }
+    }
+
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// The values, refusing NULL when there must be some.
+    pub fn slice(self) -> Result<&'a mut [T], Failure> {
+        // SAFETY: as `new` was promised.
+        unsafe { slice_mut(self.pointer, self.len, self.what) }
+    }
+}
+
+impl<'a, T> From<&'a mut [T]> for CArrayMut<'a, T> {
+    fn from(values: &'a mut [T]) -> Self {
+        CArrayMut { pointer: values.as_mut_ptr(), len: values.len(), what: "values[]", life: PhantomData }
+    }
 }

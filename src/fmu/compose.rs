@@ -6,7 +6,7 @@
 //! constants, through a view of the composite's store that the same layout cuts.
 
 use super::declaration::{resolve_dependencies, Declaration, Facts};
-use super::description::{Array, Dependencies, Header, Kind, ModelDescription, Variable};
+use super::description::{Dependencies, Header, Kind, ModelDescription, Scalar, Variable};
 use super::store::{Values, ValuesMut};
 use std::collections::BTreeSet;
 
@@ -76,12 +76,6 @@ pub struct Wire {
     pub input: &'static str,
 }
 
-/// The element suffix of a name that `base` starts: "[2]" for base "q" and name "q[2]".
-fn suffix<'n>(name: &'n str, base: &str) -> Option<&'n str> {
-    let rest = name.strip_prefix(base)?;
-    (rest.is_empty() || rest.starts_with('[')).then_some(rest)
-}
-
 /// The composite's description (not yet sealed), its store laid out by `layout`.
 pub fn compose<const P: usize>(
     header: Header,
@@ -97,118 +91,106 @@ pub fn compose<const P: usize>(
     }
     let offsets: [[usize; 3]; P] = std::array::from_fn(|k| layout.offset(k));
     let own_offset = layout.offset(P);
-    // Which part variables stay, and their composite value references.
-    let wired = |p: usize, v: &Variable| wires.iter().any(|w| w.to == p && suffix(&v.name, w.input).is_some());
-    let mut index = Vec::new();
+    // Which parts' variables stay (all but the inputs a wire feeds), and their scalars' composite
+    // value references.
+    let wire_into = |p: usize, v: &Variable| wires.iter().find(|w| w.to == p && w.input == v.name);
+    let mut index: Vec<Vec<Option<u32>>> = Vec::new();
     let mut next = 1u32;
     for (p, part) in parts.iter().enumerate() {
-        let mut map = Vec::new();
-        for v in &part.description.variables {
-            map.push((!wired(p, v)).then(|| {
-                next += 1;
-                next - 1
-            }));
-        }
-        index.push(map);
+        let d = part.description;
+        let kept = |s: &Scalar| wire_into(p, &d.variables[s.variable]).is_none();
+        index.push(
+            d.scalars
+                .iter()
+                .map(|s| {
+                    kept(s).then(|| {
+                        next += 1;
+                        next - 1
+                    })
+                })
+                .collect(),
+        );
     }
-    // A part's known in composite terms: itself, or, for a wired input, what its source depends on.
+    // A part's known in composite terms: itself, or, for a wired input, what its source (the same
+    // element of the wire's output) depends on.
     fn known_deps(
         parts: &[Part],
         wires: &[Wire],
         index: &[Vec<Option<u32>>],
-        p: usize,
-        vr: u32,
+        (p, vr): (usize, u32),
         initial: bool,
         visiting: &mut BTreeSet<(usize, u32)>,
     ) -> Dependencies {
         let d = parts[p].description;
-        let v = d.variable(vr).expect("a known of the part");
-        let position = (vr - 1) as usize;
-        if let Some(own) = index[p][position] {
+        let s = d.scalar(vr).expect("a known of the part");
+        if let Some(own) = index[p][(vr - 1) as usize] {
             return Dependencies { knowns: [own].into(), time: false };
         }
-        let wire = wires.iter().find(|w| w.to == p && suffix(&v.name, w.input).is_some()).expect("a wired input");
-        let source_name = format!("{}{}", wire.output, suffix(&v.name, wire.input).expect("matched"));
-        let source = parts[wire.from].description.by_name(&source_name).expect("the wire's source output exists");
-        assert!(visiting.insert((p, vr)), "the wiring forms an algebraic loop through {}", v.name);
-        let deps = if initial { &source.initial_dependencies } else { &source.dependencies };
+        let input = &d.variables[s.variable].name;
+        let wire = wires.iter().find(|w| w.to == p && w.input == *input).expect("a wired input");
+        let source = parts[wire.from].description;
+        let output = source.variable_named(wire.output).expect("the wire's source output exists");
+        let source_scalar = &source.scalars[output.scalars.start + s.element];
+        assert!(visiting.insert((p, vr)), "the wiring forms an algebraic loop through {}", s.name);
+        let deps = if initial { &source_scalar.initial_dependencies } else { &source_scalar.dependencies };
         let mut out = Dependencies { knowns: BTreeSet::new(), time: deps.time };
         for &k in &deps.knowns {
-            out.extend(&known_deps(parts, wires, index, wire.from, k, initial, visiting));
+            out.extend(&known_deps(parts, wires, index, (wire.from, k), initial, visiting));
         }
         visiting.remove(&(p, vr));
         out
     }
-    let mut variables = Vec::new();
-    let mut arrays: Vec<Array> = Vec::new();
+    let (mut scalars, mut variables) = (Vec::new(), Vec::new());
     // The slots of the wired inputs hold their part's starts, though no variable names them.
     let mut unnamed = Vec::new();
     for (p, part) in parts.iter().enumerate() {
         let d = part.description;
         let offset = |kind: Kind, slot: usize| slot + offsets[p][kind as usize];
-        let wired_starts =
-            d.variables.iter().filter(|v| wired(p, v)).map(|v| (v.kind, offset(v.kind, v.slot), v.start));
-        unnamed.extend(
-            wired_starts.chain(d.unnamed_starts().iter().map(|&(kind, slot, start)| (kind, offset(kind, slot), start))),
-        );
-        let array_base = arrays.len();
-        for a in &d.arrays {
-            arrays.push(Array {
-                name: format!("{}.{}", part.prefix, a.name),
-                description: a.description.clone(),
-                elements: Vec::new(),
-            });
-        }
-        for (position, v) in d.variables.iter().enumerate() {
-            let Some(vr) = index[p][position] else { continue };
-            let remap = |deps: &Dependencies, initial: bool| {
-                let mut out = Dependencies { knowns: BTreeSet::new(), time: deps.time };
-                for &k in &deps.knowns {
-                    out.extend(&known_deps(parts, wires, &index, p, k, initial, &mut BTreeSet::new()));
-                }
-                out
-            };
-            if let Some(a) = v.array {
-                arrays[array_base + a].elements.push(variables.len());
+        for v in &d.variables {
+            if wire_into(p, v).is_some() {
+                unnamed.extend(d.scalars[v.scalars.clone()].iter().map(|s| (s.kind, offset(s.kind, s.slot), s.start)));
+                continue;
+            }
+            let first = scalars.len();
+            for s in &d.scalars[v.scalars.clone()] {
+                let remap = |deps: &Dependencies, initial: bool| {
+                    let mut out = Dependencies { knowns: BTreeSet::new(), time: deps.time };
+                    for &k in &deps.knowns {
+                        out.extend(&known_deps(parts, wires, &index, (p, k), initial, &mut BTreeSet::new()));
+                    }
+                    out
+                };
+                scalars.push(Scalar {
+                    name: format!("{}.{}", part.prefix, s.name),
+                    value_reference: index[p][(s.value_reference - 1) as usize].expect("kept"),
+                    variable: variables.len(),
+                    slot: offset(s.kind, s.slot),
+                    dependencies: remap(&s.dependencies, false),
+                    initial_dependencies: remap(&s.initial_dependencies, true),
+                    ..s.clone()
+                });
             }
             variables.push(Variable {
                 name: format!("{}.{}", part.prefix, v.name),
-                value_reference: vr,
-                slot: v.slot + offsets[p][v.kind as usize],
-                array: v.array.map(|a| array_base + a),
-                dependencies: remap(&v.dependencies, false),
-                initial_dependencies: remap(&v.initial_dependencies, true),
+                scalars: first..scalars.len(),
                 ..v.clone()
             });
         }
-    }
-    // An array of which a wire took elements keeps none of them.
-    let kept: Vec<bool> = arrays.iter().map(|a| !a.elements.is_empty()).collect();
-    let mut count = 0;
-    let renumber: Vec<Option<usize>> = kept
-        .iter()
-        .map(|&k| {
-            count += k as usize;
-            k.then(|| count - 1)
-        })
-        .collect();
-    arrays.retain(|a| !a.elements.is_empty());
-    for v in &mut variables {
-        v.array = v.array.and_then(|a| renumber[a]);
+        unnamed.extend(d.unnamed_starts().iter().map(|&(kind, slot, start)| (kind, offset(kind, slot), start)));
     }
     // The composite's own variables, after the parts'.
-    let from = variables.len();
-    let (own_variables, own_arrays, tokens) = own.variables(facts);
+    let (from, first_variable) = (scalars.len(), variables.len());
+    let (own_scalars, own_variables, tokens) = own.variables(facts);
+    for mut s in own_scalars {
+        s.value_reference += from as u32;
+        s.slot += own_offset[s.kind as usize];
+        s.variable += first_variable;
+        scalars.push(s);
+    }
     for mut v in own_variables {
-        v.value_reference += from as u32;
-        v.slot += own_offset[v.kind as usize];
-        v.array = v.array.map(|a| a + arrays.len());
+        v.scalars = v.scalars.start + from..v.scalars.end + from;
         variables.push(v);
     }
-    for mut a in own_arrays {
-        a.elements.iter_mut().for_each(|e| *e += from);
-        arrays.push(a);
-    }
-    resolve_dependencies(&mut variables, &tokens, from, &|_| false);
-    ModelDescription::new(header, variables, arrays, unnamed)
+    resolve_dependencies(&mut scalars, &variables, &tokens, from, &|_| false);
+    ModelDescription::new(header, scalars, variables, unnamed)
 }

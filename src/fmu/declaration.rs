@@ -4,7 +4,8 @@
 //! variable (`Declaration::slot` is a `const fn`), so that a model reads its values through
 //! constants and the code cannot name a variable that its declaration does not declare.
 
-use super::description::{Array, Causality, Dependencies, Header, Kind, ModelDescription, Variability, Variable};
+use super::description::{Causality, Dependencies, Header, Kind, ModelDescription, Scalar, Variability, Variable};
+use std::collections::BTreeSet;
 
 /// How an entry repeats.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -268,18 +269,18 @@ impl Declaration {
         out
     }
 
-    /// The variables (value references from 1, slots as [`Declaration::slot`] gives them), their
-    /// FMI 3.0 arrays, and the dependency tokens of each, to be resolved with
-    /// [`resolve_dependencies`].
-    pub fn variables(&self, facts: &dyn Facts) -> (Vec<Variable>, Vec<Array>, Vec<Tokens>) {
-        let (mut variables, mut arrays, mut tokens) = (Vec::new(), Vec::new(), Vec::new());
+    /// The scalars (value references from 1, slots as [`Declaration::slot`] gives them), the
+    /// variables they form (one per entry), and the dependency tokens of each scalar, to be
+    /// resolved with [`resolve_dependencies`].
+    pub fn variables(&self, facts: &dyn Facts) -> (Vec<Scalar>, Vec<Variable>, Vec<Tokens>) {
+        let (mut scalars, mut variables, mut tokens) = (Vec::new(), Vec::new(), Vec::new());
         let mut taken = [0usize; 3];
         for e in self.entries.iter().filter(|e| self.includes(e)) {
             let size = self.size(e);
             let (units, texts): (Vec<&str>, Vec<&str>) =
                 (e.unit.split('|').collect(), e.description.split('|').collect());
             let each = |list: &[&'static str], k: usize| list.get(k).or(list.last()).copied().unwrap_or_default();
-            let first = variables.len();
+            let first = scalars.len();
             for k in 0..size {
                 let (name, unit, description, start) = match e.shape {
                     Shape::Scalar => (e.base.to_string(), e.unit, facts.place(e.description), nth(e.start, 0)),
@@ -299,9 +300,11 @@ impl Declaration {
                     }
                 };
                 let computed = e.causality.computed();
-                variables.push(Variable {
+                scalars.push(Scalar {
                     name,
-                    value_reference: variables.len() as u32 + 1,
+                    value_reference: scalars.len() as u32 + 1,
+                    variable: variables.len(),
+                    element: k,
                     kind: e.kind,
                     slot: taken[e.kind as usize] + k,
                     causality: e.causality,
@@ -311,7 +314,6 @@ impl Declaration {
                     start: if computed { 0.0 } else { start },
                     unit: unit.to_string(),
                     description,
-                    array: None,
                     dependencies: Dependencies::default(),
                     initial_dependencies: Dependencies::default(),
                     feeds_through: false,
@@ -319,76 +321,61 @@ impl Declaration {
                 tokens.push(Tokens { depends_on: e.depends_on, initially: e.initially });
             }
             taken[e.kind as usize] += size;
-            let elements: Vec<usize> = (first..variables.len()).collect();
-            let one_unit = elements.iter().all(|&p| variables[p].unit == variables[first].unit);
-            if e.shape != Shape::Scalar && one_unit {
-                let description = if texts.len() > 1 {
-                    elements
-                        .iter()
-                        .map(|&p| format!("{}: {}", variables[p].name, variables[p].description))
-                        .collect::<Vec<_>>()
-                        .join("; ")
-                } else {
+            let elements = &scalars[first..];
+            let one_unit = elements.iter().all(|s| s.unit == elements[0].unit);
+            let description = match e.shape {
+                Shape::Scalar => elements[0].description.clone(),
+                _ if texts.len() > 1 => {
+                    elements.iter().map(|s| format!("{}: {}", s.name, s.description)).collect::<Vec<_>>().join("; ")
+                }
+                _ => {
                     let mut text = facts.place(&e.description.replace("{i}", "i"));
                     let labels: Vec<&str> = (0..size).filter_map(|k| facts.joint_label(k)).collect();
                     if labels.len() == size && size > 0 {
                         text = format!("{text}; i = 1 … {size}: {}", labels.join(", "));
                     }
                     text
-                };
-                for &p in &elements {
-                    variables[p].array = Some(arrays.len());
                 }
-                arrays.push(Array { name: e.base.to_string(), description, elements });
-            }
+            };
+            let dimensioned = e.shape != Shape::Scalar;
+            variables.push(Variable {
+                name: e.base.to_string(),
+                description,
+                scalars: first..scalars.len(),
+                dimensioned,
+                array: dimensioned && one_unit,
+            });
         }
-        (variables, arrays, tokens)
+        (scalars, variables, tokens)
     }
 
     /// The model description of this declaration for an arm described by `facts`.
     pub fn describe(&self, header: Header, facts: &dyn Facts) -> ModelDescription {
-        let (mut variables, arrays, tokens) = self.variables(facts);
+        let (mut scalars, variables, tokens) = self.variables(facts);
         // A name of an entry that another variant has (a paper arm's mass) is no dependency here.
         let elsewhere = |token: &str| self.entries.iter().any(|e| e.base == token && !self.includes(e));
-        resolve_dependencies(&mut variables, &tokens, 0, &elsewhere);
-        ModelDescription::new(header, variables, arrays, Vec::new())
+        resolve_dependencies(&mut scalars, &variables, &tokens, 0, &elsewhere);
+        ModelDescription::new(header, scalars, variables, Vec::new())
     }
 }
 
-/// The dependency names of one variable, as its entry declares them.
+/// The dependency names of one scalar, as its entry declares them.
 #[derive(Debug, Clone, Copy)]
 pub struct Tokens {
     pub depends_on: &'static [&'static str],
     pub initially: Option<&'static [&'static str]>,
 }
 
-/// The index k of an element name `base[k]`.
-fn element_index(name: &str) -> Option<&str> {
-    let inner = name.strip_suffix(']')?;
-    let k = &inner[inner.rfind('[')? + 1..];
-    (!k.is_empty() && k.bytes().all(|b| b.is_ascii_digit())).then_some(k)
-}
-
-/// Whether `name` is `token` or one of its elements (`token[k]`).
-fn named_by(name: &str, token: &str) -> bool {
-    match name.strip_prefix(token) {
-        Some("") => true,
-        Some(rest) => rest
-            .strip_prefix('[')
-            .and_then(|r| r.strip_suffix(']'))
-            .is_some_and(|k| k.bytes().all(|b| b.is_ascii_digit())),
-        None => false,
-    }
-}
-
-/// Fills in the dependencies of `variables[from..]` from their tokens (`tokens[k]` belongs to
-/// `variables[from + k]`): a known stands for itself, an earlier output for what it depends on,
-/// "time" for the independent variable, "parameters" for every parameter; names for which
-/// `elsewhere` holds belong to another variant and are skipped. Then marks the inputs some output
-/// depends on. A token that names nothing is a mistake in a declaration: it panics, and a test
-/// builds every description.
+/// Fills in the dependencies of `scalars[from..]` from their tokens (`tokens[k]` belongs to
+/// `scalars[from + k]`): a variable's name stands for all its scalars — a known for itself, an
+/// earlier output for what it depends on —, `base[i]` for the element of `base` with the same
+/// place as this scalar's in its own variable, "time" for the independent variable,
+/// "parameters" for every parameter; names for which `elsewhere` holds belong to another variant
+/// and are skipped. Then marks the inputs some output depends on. A token that names nothing is
+/// a mistake in a declaration: it panics, and a test builds every description.
 pub fn resolve_dependencies(
-    variables: &mut [Variable],
+    scalars: &mut [Scalar],
+    variables: &[Variable],
     tokens: &[Tokens],
     from: usize,
     elsewhere: &dyn Fn(&str) -> bool,
@@ -404,55 +391,71 @@ pub fn resolve_dependencies(
                 }
                 if token == "parameters" {
                     deps.knowns.extend(
-                        variables.iter().filter(|v| v.causality == Causality::Parameter).map(|v| v.value_reference),
+                        scalars.iter().filter(|s| s.causality == Causality::Parameter).map(|s| s.value_reference),
                     );
                     continue;
                 }
-                // "base[i]": the element of base with this variable's own index.
-                let element = token.strip_suffix("[i]").map(|base| {
-                    let index = element_index(&variables[at].name)
-                        .unwrap_or_else(|| panic!("{}: a scalar cannot depend on {token}", variables[at].name));
-                    format!("{base}[{index}]")
-                });
-                let token = element.as_deref().unwrap_or(token);
-                let mut found = false;
-                for (p, v) in variables.iter().enumerate().filter(|(_, v)| named_by(&v.name, token)) {
-                    found = true;
-                    if v.causality.known() {
-                        deps.knowns.insert(v.value_reference);
+                // "base[i]": the element of base with this scalar's own place.
+                let (base, element) = match token.strip_suffix("[i]") {
+                    Some(base) => {
+                        let own = &variables[scalars[at].variable];
+                        assert!(own.dimensioned, "{}: a scalar cannot depend on {token}", scalars[at].name);
+                        (base, Some(scalars[at].element))
+                    }
+                    None => (token, None),
+                };
+                let Some(v) = variables.iter().find(|v| v.name == base) else {
+                    assert!(
+                        elsewhere(base),
+                        "{}: depends on {token}, which the declaration does not have",
+                        scalars[at].name
+                    );
+                    continue;
+                };
+                let named = match element {
+                    Some(e) => {
+                        assert!(
+                            v.dimensioned && e < v.scalars.len(),
+                            "{}: {base} has no element {}",
+                            scalars[at].name,
+                            e + 1
+                        );
+                        v.scalars.start + e..v.scalars.start + e + 1
+                    }
+                    None => v.scalars.clone(),
+                };
+                for p in named {
+                    let s = &scalars[p];
+                    if s.causality.known() {
+                        deps.knowns.insert(s.value_reference);
                     } else {
                         assert!(
                             p < at,
                             "{}: the output {token} it depends on must be declared before it",
-                            variables[at].name
+                            scalars[at].name
                         );
-                        deps.extend(if initial { &v.initial_dependencies } else { &v.dependencies });
+                        deps.extend(if initial { &s.initial_dependencies } else { &s.dependencies });
                     }
                 }
-                assert!(
-                    found || elsewhere(token),
-                    "{}: depends on {token}, which the declaration does not have",
-                    variables[at].name
-                );
             }
             deps
         };
         let dependencies = resolve(t.depends_on, false);
         let initial_dependencies = resolve(t.initially.unwrap_or(t.depends_on), true);
-        let v = &mut variables[at];
-        if v.causality == Causality::Output {
-            v.dependencies = dependencies;
+        let s = &mut scalars[at];
+        if s.causality == Causality::Output {
+            s.dependencies = dependencies;
         }
-        if v.causality.computed() {
-            v.initial_dependencies = initial_dependencies;
+        if s.causality.computed() {
+            s.initial_dependencies = initial_dependencies;
         }
     }
-    let fed: Vec<u32> = variables
+    let fed: BTreeSet<u32> = scalars
         .iter()
-        .filter(|v| v.causality == Causality::Output)
-        .flat_map(|v| v.dependencies.knowns.iter().copied())
+        .filter(|s| s.causality == Causality::Output)
+        .flat_map(|s| s.dependencies.knowns.iter().copied())
         .collect();
-    for v in variables.iter_mut().filter(|v| v.causality == Causality::Input) {
-        v.feeds_through = fed.contains(&v.value_reference);
+    for s in scalars.iter_mut().filter(|s| s.causality == Causality::Input) {
+        s.feeds_through = fed.contains(&s.value_reference);
     }
 }

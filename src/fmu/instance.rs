@@ -1,8 +1,14 @@
 //! One FMU instance: the generic glue between an FMI shell and a [`Model`], the same for every
-//! FMI version. Values are checked here against the variable table; the model sees only values
-//! it accepted.
+//! FMI version and edition. It speaks FMI 3.0's terms: a get or a set takes value references and
+//! a C array of values (`nValues` of them, which the references must account for), each
+//! reference indexes the edition's table ([`References`]: one array or one scalar, or `time`), and
+//! FMI 2.0 is the case where every reference holds one scalar. Values are checked here; the model
+//! sees only values it accepted. Refusals name the variables they are about, in the terms of the
+//! host's version ([`Dialect`]).
 
-use super::description::{Access, Causality, Kind, ModelDescription, Variability};
+use super::c_arrays::{CArray, CArrayMut};
+use super::description::{Causality, Kind, ModelDescription, References, Target, Variability};
+use super::edition::Edition;
 use super::lifecycle::State;
 use super::logger::{Category, Logger};
 use super::model::{Exchange, Model, StepRefusal, StepWarning};
@@ -15,18 +21,12 @@ use std::mem::MaybeUninit;
 
 const OK: Outcome = Ok(Status::Ok);
 
-/// The scalar value references of a get, in order.
-pub type References<'a> = &'a mut dyn Iterator<Item = u32>;
-/// The (scalar value reference, value) pairs of a set, in order, made from the host's arrays on
-/// the fly: no call allocates in proportion to what it is given.
-pub type Pairs<'a, T> = &'a mut dyn ExactSizeIterator<Item = (u32, T)>;
-
 /// Relative tolerance for comparing communication points, for the rounding of t + h; never
 /// more than `STEP_FRACTION` of the step, so that it cannot swallow whole samples at large t.
 const TIME_TOLERANCE: f64 = 1e-9;
 const STEP_FRACTION: f64 = 1e-3;
 
-/// Sets of at most this many inputs between steps are written in place (see `set_inputs_in_place`):
+/// Sets of at most this many values between steps are written in place (see `set_in_place`):
 /// enough for a 7-joint arm's reference (q_ref, qdot_ref, qddot_ref) in one call.
 const IN_PLACE: usize = 32;
 
@@ -38,6 +38,19 @@ fn same_time(a: f64, b: f64, h: f64) -> bool {
     (a - b).abs() <= (TIME_TOLERANCE * scale).min(STEP_FRACTION * h).max(rounding)
 }
 
+/// One scalar as a refusal names it, in the terms of the edition the host loaded.
+#[derive(Debug, Clone, Copy)]
+pub struct Named<'a> {
+    /// The scalar's own name: `q[2]`, `kp`.
+    pub name: &'a str,
+    /// The variable it is an element of, and its place there (1 for the first).
+    pub variable: &'a str,
+    pub element: usize,
+    /// The value reference that holds it, in this edition: an array's when `array`.
+    pub value_reference: u32,
+    pub array: bool,
+}
+
 /// How an FMI version names what this layer talks about in its messages.
 #[derive(Debug)]
 pub struct Dialect {
@@ -47,6 +60,11 @@ pub struct Dialect {
     pub types: [&'static str; 3],
     /// The function that sets the stop time.
     pub sets_stop_time: &'static str,
+    /// A scalar as a message names it: FMI 2.0 "q[2] (value reference 2)", FMI 3.0
+    /// "q[2] (element 2 of q, value reference 1)".
+    pub scalar: fn(&Named) -> String,
+    /// What the refusal of an unknown value reference adds ("" or the version's hint).
+    pub unknown: &'static str,
 }
 
 impl Dialect {
@@ -59,10 +77,140 @@ impl Dialect {
     }
 }
 
+/// A host's Boolean values: FMI 2.0's fmi2Boolean is a C int, FMI 3.0's fmi3Boolean a C bool,
+/// read as a byte (any non-zero byte is true: a C bool from a careless host is no Rust bool).
+#[derive(Debug, Clone, Copy)]
+pub enum Booleans<'a> {
+    Int(CArray<'a, i32>),
+    Byte(CArray<'a, u8>),
+}
+
+/// A host's array to write Boolean values into, as [`Booleans`].
+#[derive(Debug)]
+pub enum BooleansMut<'a> {
+    Int(CArrayMut<'a, i32>),
+    Byte(CArrayMut<'a, u8>),
+}
+
+/// One kind of value as the store keeps it and a host's array carries it: the get and set below
+/// are written once for all of them, and compiled for each.
+trait Column {
+    const KIND: Kind;
+    type Stored: Copy;
+    type Host: Copy;
+    fn slots(store: &Store) -> &[Self::Stored];
+    fn slots_mut(store: &mut Store) -> &mut [Self::Stored];
+    fn to_host(x: Self::Stored) -> Self::Host;
+    fn from_host(x: Self::Host) -> Self::Stored;
+    /// As a number: for the range check, and to tell whether a set changed a value.
+    fn number(x: Self::Stored) -> f64;
+    /// The independent variable's value, where this kind can hold it.
+    fn time(t: f64) -> Self::Host;
+}
+
+struct Reals;
+struct Integers;
+/// FMI 2.0's Booleans.
+struct IntBooleans;
+/// FMI 3.0's Booleans.
+struct ByteBooleans;
+
+impl Column for Reals {
+    const KIND: Kind = Kind::Real;
+    type Stored = f64;
+    type Host = f64;
+    fn slots(store: &Store) -> &[f64] {
+        &store.real
+    }
+    fn slots_mut(store: &mut Store) -> &mut [f64] {
+        &mut store.real
+    }
+    fn to_host(x: f64) -> f64 {
+        x
+    }
+    fn from_host(x: f64) -> f64 {
+        x
+    }
+    fn number(x: f64) -> f64 {
+        x
+    }
+    fn time(t: f64) -> f64 {
+        t
+    }
+}
+
+impl Column for Integers {
+    const KIND: Kind = Kind::Integer;
+    type Stored = i32;
+    type Host = i32;
+    fn slots(store: &Store) -> &[i32] {
+        &store.integer
+    }
+    fn slots_mut(store: &mut Store) -> &mut [i32] {
+        &mut store.integer
+    }
+    fn to_host(x: i32) -> i32 {
+        x
+    }
+    fn from_host(x: i32) -> i32 {
+        x
+    }
+    fn number(x: i32) -> f64 {
+        x as f64
+    }
+    fn time(t: f64) -> i32 {
+        t as i32
+    }
+}
+
+/// A Boolean has no range: as a number it is only compared with its old value.
+macro_rules! booleans {
+    ($column:ident, $host:ty) => {
+        impl Column for $column {
+            const KIND: Kind = Kind::Boolean;
+            type Stored = bool;
+            type Host = $host;
+            fn slots(store: &Store) -> &[bool] {
+                &store.boolean
+            }
+            fn slots_mut(store: &mut Store) -> &mut [bool] {
+                &mut store.boolean
+            }
+            fn to_host(b: bool) -> $host {
+                b as $host
+            }
+            fn from_host(b: $host) -> bool {
+                b != 0
+            }
+            fn number(b: bool) -> f64 {
+                b as u8 as f64
+            }
+            fn time(t: f64) -> $host {
+                (t != 0.0) as $host
+            }
+        }
+    };
+}
+booleans!(IntBooleans, i32);
+booleans!(ByteBooleans, u8);
+
+/// What a shell holds per instance.
+pub type Component = Box<dyn Slave>;
+
+/// What a shell brings to a new instance: the host's logger, how its FMI version speaks, and the
+/// edition of the model description the host loaded.
+pub struct Host {
+    pub logger: Logger,
+    pub dialect: &'static Dialect,
+    pub edition: Edition,
+}
+
 pub struct Instance<M: Model> {
     pub logger: Logger,
     dialect: &'static Dialect,
     description: &'static ModelDescription,
+    /// How the edition the host loaded numbers the variables.
+    references: &'static References,
     /// What the model is made from besides its values.
     resources: M::Resources,
     pub sim: Simulation<M>,
@@ -77,6 +225,8 @@ pub trait Slave: Send {
     fn state(&self) -> State;
     fn set_state(&mut self, state: State);
     fn description(&self) -> &'static ModelDescription;
+    /// How the edition the host loaded numbers the variables.
+    fn references(&self) -> &'static References;
     fn guid(&self) -> &'static str {
         &self.description().guid
     }
@@ -86,15 +236,16 @@ pub trait Slave: Send {
     fn exit_initialization_mode(&mut self) -> Outcome;
     fn terminate(&mut self) -> Outcome;
     fn reset(&mut self) -> Outcome;
-    /// The values of these scalars, handed to `out` in order. On a refused reference the values
-    /// already handed out are undefined, as the standards allow.
-    fn get_real(&mut self, refs: References, out: &mut dyn FnMut(f64)) -> Outcome;
-    fn get_integer(&mut self, refs: References, out: &mut dyn FnMut(i32)) -> Outcome;
-    fn get_boolean(&mut self, refs: References, out: &mut dyn FnMut(bool)) -> Outcome;
+    /// The values of what `vrs` name, in order (an array's elements from the first), into
+    /// `values`, which must hold exactly as many. On a refusal the values already written are
+    /// undefined, as the standards allow.
+    fn get_real(&mut self, vrs: &[u32], values: CArrayMut<f64>) -> Outcome;
+    fn get_integer(&mut self, vrs: &[u32], values: CArrayMut<i32>) -> Outcome;
+    fn get_boolean(&mut self, vrs: &[u32], values: BooleansMut) -> Outcome;
     /// Sets all these values or none.
-    fn set_real(&mut self, pairs: Pairs<f64>) -> Outcome;
-    fn set_integer(&mut self, pairs: Pairs<i32>) -> Outcome;
-    fn set_boolean(&mut self, pairs: Pairs<bool>) -> Outcome;
+    fn set_real(&mut self, vrs: &[u32], values: CArray<f64>) -> Outcome;
+    fn set_integer(&mut self, vrs: &[u32], values: CArray<i32>) -> Outcome;
+    fn set_boolean(&mut self, vrs: &[u32], values: Booleans) -> Outcome;
     fn do_step(&mut self, current_communication_point: f64, step: f64) -> Outcome;
     fn snapshot(&self) -> Box<dyn Any + Send>;
     fn restore(&mut self, snapshot: &(dyn Any + Send)) -> Outcome;
@@ -103,52 +254,104 @@ pub trait Slave: Send {
 }
 
 impl<M: Model> Instance<M> {
-    /// An instance of the model `description` describes, made from `resources`, starting from
-    /// the declared start values; or why they are no valid model (the start values of every
-    /// shipped description are: tests/fmi_conformance.rs instantiates each).
-    pub fn new(
-        logger: Logger,
-        dialect: &'static Dialect,
-        description: &'static ModelDescription,
-        resources: M::Resources,
-    ) -> Result<Self, String> {
+    /// An instance of the model `description` describes, for `host`, made from `resources`,
+    /// starting from the declared start values; or why they are no valid model (the start values
+    /// of every shipped description are: tests/fmi_conformance.rs instantiates each).
+    pub fn new(host: Host, description: &'static ModelDescription, resources: M::Resources) -> Result<Self, String> {
         let start = Store::start(description);
         let sim = Simulation::instantiated(resources, start.clone())?;
-        Ok(Instance { logger, dialect, description, resources, sim, start })
+        let Host { logger, dialect, edition } = host;
+        let references = description.references(edition);
+        Ok(Instance { logger, dialect, description, references, resources, sim, start })
     }
 
-    /// What a get or set of `vr` with the `access` functions (Real, Integer or Boolean) needs of
-    /// its variable, if it has one of that kind. The refusal is built out of line: the hot path
-    /// is a bounds check and a compare.
+    /// What `vr` names, once `resolve` accepted it.
     #[inline]
-    fn lookup_kind(&self, vr: u32, access: Kind) -> Result<Access, Failure> {
-        match self.description.access(vr) {
-            Some(a) if a.kind == access => Ok(*a),
-            _ => Err(self.wrong_reference(vr, access)),
+    fn target(&self, vr: u32) -> Target {
+        *self.references.get(vr).expect("resolved before")
+    }
+
+    /// Checks what `vrs` name for a get (or, with `set`, a set) of `kind` now, and that they hold
+    /// `n_values` values in all: before any value is read or written, and allocating nothing.
+    /// The refusal is built out of line: the hot path is a bounds check and a compare per
+    /// reference.
+    #[inline]
+    fn resolve(&self, vrs: &[u32], n_values: usize, kind: Kind, set: bool) -> Result<(), Failure> {
+        let instantiated = self.sim.state == State::Instantiated;
+        let mut expected = 0usize;
+        for &vr in vrs {
+            match self.references.get(vr) {
+                Some(t) if t.kind == kind && !self.unusable(t, set, instantiated) => expected += t.count as usize,
+                _ => return Err(self.wrong_reference(vr, kind, set)),
+            }
         }
+        if expected != n_values {
+            return Err(self.wrong_count(vrs, expected, n_values));
+        }
+        Ok(())
+    }
+
+    /// What no get or set of the right kind may do: set the independent variable, or read a
+    /// computed variable before initialisation has computed it.
+    #[inline]
+    fn unusable(&self, t: &Target, set: bool, instantiated: bool) -> bool {
+        if set {
+            t.causality == Causality::Independent
+        } else {
+            instantiated && t.causality.computed()
+        }
+    }
+
+    /// A scalar as the host's version names it.
+    #[cold]
+    fn named(&self, k: usize) -> String {
+        let (d, r) = (self.description, self.references);
+        let s = &d.scalars[k];
+        let value_reference = r.holder(k);
+        let array = r.get(value_reference).is_some_and(|t| t.array);
+        let variable = &d.variables[s.variable].name;
+        (self.dialect.scalar)(&Named { name: &s.name, variable, element: s.element + 1, value_reference, array })
     }
 
     #[cold]
     #[inline(never)]
-    fn wrong_reference(&self, vr: u32, access: Kind) -> Failure {
-        let d = self.description;
-        let Some(v) = d.variable(vr) else {
+    fn wrong_reference(&self, vr: u32, kind: Kind, set: bool) -> Failure {
+        let (d, dialect) = (self.description, self.dialect);
+        let Some(t) = self.references.get(vr) else {
             return Failure::error(format!(
-                "unknown value reference {vr} (the model {} has no such variable)",
-                d.model_identifier
+                "unknown value reference {vr} (the model {} has no such variable{})",
+                d.model_identifier, dialect.unknown
             ));
         };
-        let (d, served) = (self.dialect, v.kind);
+        let name = d.name_of(t);
+        if t.kind != kind {
+            let (served, asked) = (dialect.type_name(t.kind), dialect.type_name(kind));
+            let p = dialect.prefix;
+            return Failure::error(format!(
+                "value reference {vr} ({name}) is of type {served}, not {asked}: use {p}Get{served}/{p}Set{served} for it"
+            ));
+        }
+        if set {
+            return Failure::error(format!(
+                "cannot set {name} (value reference {vr}): it is the independent variable, which {}DoStep advances",
+                dialect.prefix
+            ));
+        }
         Failure::error(format!(
-            "value reference {vr} ({}) is of type {}, not {}: use {}Get{}/{}Set{} for it",
-            v.name,
-            d.type_name(v.kind),
-            d.type_name(access),
-            d.prefix,
-            d.type_name(served),
-            d.prefix,
-            d.type_name(served),
+            "{name} (value reference {vr}) has no value before {}EnterInitializationMode: it is computed by the FMU ({:?}) and has no start value",
+            dialect.prefix, t.causality
         ))
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn wrong_count(&self, vrs: &[u32], expected: usize, n_values: usize) -> Failure {
+        let d = self.description;
+        let array = vrs.iter().filter_map(|&vr| self.references.get(vr)).find(|t| t.array);
+        let hint = array
+            .map(|a| format!(" (an array counts all its elements: {} has {})", d.name_of(a), a.count))
+            .unwrap_or_default();
+        Failure::error(format!("expects {expected} values for these value references, got {n_values}{hint}"))
     }
 
     /// Brings the outputs up to date; refuses to hand out outputs that are not finite (a state
@@ -166,19 +369,25 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    fn get<T: Copy>(
-        &mut self,
-        refs: References,
-        out: &mut dyn FnMut(T),
-        access: Kind,
-        read: impl Fn(&Store, usize) -> T,
-    ) -> Outcome {
+    fn get<C: Column>(&mut self, vrs: &[u32], values: CArrayMut<C::Host>) -> Outcome {
+        self.resolve(vrs, values.len(), C::KIND, false)?;
+        let values = values.slice()?;
         self.refresh_outputs()?;
-        let mut outputs = false;
-        for r in refs {
-            let v = self.lookup_kind(r, access)?;
-            out(read(&self.sim.store, v.slot as usize));
-            outputs |= v.causality == Causality::Output;
+        let (mut at, mut outputs) = (0, false);
+        for &vr in vrs {
+            let t = self.target(vr);
+            if t.causality == Causality::Independent {
+                values[at] = C::time(self.sim.time);
+                at += 1;
+                continue;
+            }
+            let (slot, n) = (t.slot as usize, t.count as usize);
+            let stored = &C::slots(&self.sim.store)[slot..slot + n];
+            for (out, &x) in values[at..at + n].iter_mut().zip(stored) {
+                *out = C::to_host(x);
+            }
+            at += n;
+            outputs |= t.causality == Causality::Output;
         }
         if outputs {
             self.sim.exchange.record_read();
@@ -204,39 +413,36 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// Checks that the variable `vr` (found as `a`) may be set now to `value` (given as f64 for
-    /// the range check). Messages are built only on refusal: an accepted set allocates nothing.
+    /// Checks that element `k` of the target `t` (scalar `t.first + k`) may be set now to
+    /// `value`. Messages are built only on refusal: an accepted set allocates nothing.
     #[inline]
-    fn check_settable(&self, vr: u32, a: &Access, value: f64) -> Result<(), Failure> {
-        let fixed_too_late = a.causality == Causality::Parameter
-            && a.variability == Variability::Fixed
+    fn check_settable(&self, t: &Target, k: usize, value: f64) -> Result<(), Failure> {
+        let fixed_too_late = t.causality == Causality::Parameter
+            && t.variability == Variability::Fixed
             && !matches!(self.sim.state, State::Instantiated | State::InitializationMode);
-        if a.causality.computed() || fixed_too_late || !a.admits(value) {
-            return Err(self.not_settable(vr, value));
+        if t.causality.computed() || fixed_too_late || !t.admits(value) {
+            return Err(self.not_settable(t.first as usize + k, value));
         }
         Ok(())
     }
 
     #[cold]
     #[inline(never)]
-    fn not_settable(&self, vr: u32, value: f64) -> Failure {
-        let v = self.description.variable(vr).expect("looked up before");
+    fn not_settable(&self, k: usize, value: f64) -> Failure {
+        let v = &self.description.scalars[k];
+        let name = self.named(k);
         if v.causality.computed() {
-            return Failure::error(format!(
-                "cannot set {} (value reference {}): it is computed by the FMU ({:?})",
-                v.name, v.value_reference, v.causality
-            ));
+            return Failure::error(format!("cannot set {name}: it is computed by the FMU ({:?})", v.causality));
         }
         if v.causality == Causality::Parameter
             && v.variability == Variability::Fixed
             && !matches!(self.sim.state, State::Instantiated | State::InitializationMode)
         {
             return Failure::error(format!(
-                "cannot set {} (value reference {}): a fixed parameter cannot change after initialisation (reset the instance to change it)",
-                v.name, v.value_reference
+                "cannot set {name}: a fixed parameter cannot change after initialisation (reset the instance to change it)"
             ));
         }
-        Failure::error(check_value(v, value).expect_err("refused above"))
+        Failure::error(format!("{name}{}", check_value(v, value).expect_err("refused above")))
     }
 
     /// Refuses a store whose computed Reals (outputs, calculated parameters) overflowed; inputs
@@ -256,64 +462,62 @@ impl<M: Model> Instance<M> {
     fn overflowed(d: &ModelDescription, store: &Store) -> Failure {
         let reals = &store.real;
         let v =
-            d.variables.iter().find(|v| v.kind == Kind::Real && !reals[v.slot].is_finite()).expect("a non-finite Real");
+            d.scalars.iter().find(|v| v.kind == Kind::Real && !reals[v.slot].is_finite()).expect("a non-finite Real");
         Failure::error(format!("rejected: with these values the output {} would be {}", v.name, Num(reals[v.slot])))
+    }
+
+    /// Sets all values, or none: a few inputs between steps in place, anything else on a copy of
+    /// the store that the model checks before it is committed.
+    fn set<C: Column>(&mut self, vrs: &[u32], values: CArray<C::Host>) -> Outcome {
+        self.resolve(vrs, values.len(), C::KIND, true)?;
+        let values = values.slice()?;
+        if self.sim.state == State::StepComplete && values.len() <= IN_PLACE {
+            return self.set_in_place::<C>(vrs, values);
+        }
+        self.set_on_copy::<C>(vrs, values)
     }
 
     /// The hot path of a master loop, a few inputs set between steps: each checked and written in
     /// place in one pass, its old value kept to roll back, so that a refused call still stores
     /// nothing. A value that is not an input's (a tunable parameter) hands the whole set to the
-    /// general path, the values already read with it.
-    fn set_few<T: Copy>(
-        &mut self,
-        pairs: Pairs<T>,
-        access: Kind,
-        as_f64: impl Fn(T) -> f64,
-        read: impl Fn(&Store, usize) -> T,
-        write: impl Fn(&mut Store, usize, T),
-    ) -> Outcome {
-        // What was written: slot, old value, and the pair itself (for the general path). Only
-        // the first `n` entries are ever read: no need to initialise the rest on every call.
-        let mut written: [MaybeUninit<(usize, T, u32, T)>; IN_PLACE] = [const { MaybeUninit::uninit() }; IN_PLACE];
+    /// general path.
+    fn set_in_place<C: Column>(&mut self, vrs: &[u32], values: &[C::Host]) -> Outcome {
+        // What was written: slot and old value. Only the first `n` entries are ever read: no need
+        // to initialise the rest on every call.
+        let mut written: [MaybeUninit<(usize, C::Stored)>; IN_PLACE] = [const { MaybeUninit::uninit() }; IN_PLACE];
         let mut n = 0;
         let exchange_before = self.sim.exchange;
-        let mut feeds_through = false;
-        let mut refusal = None;
-        let mut general = false;
-        for (r, value) in (&mut *pairs).take(IN_PLACE) {
-            let a = match self.lookup_kind(r, access) {
-                Ok(a) if a.causality == Causality::Input => a,
-                Ok(_) => {
-                    // Staged with its slot as written (old = new) so that the undo below is uniform.
-                    general = true;
-                    written[n].write((usize::MAX, value, r, value));
-                    n += 1;
-                    break;
-                }
-                Err(e) => {
-                    refusal = Some(e);
-                    break;
-                }
-            };
-            if let Err(e) = self.check_settable(r, &a, as_f64(value)) {
-                refusal = Some(e);
+        let (mut feeds_through, mut refusal, mut general) = (false, None, false);
+        let mut at = 0;
+        'references: for &vr in vrs {
+            let t = self.target(vr);
+            if t.causality != Causality::Input {
+                general = true;
                 break;
             }
-            let slot = a.slot as usize;
-            let sim = &mut self.sim;
-            let old = read(&sim.store, slot);
-            sim.exchange.record_input(as_f64(old) != as_f64(value));
-            write(&mut sim.store, slot, value);
-            written[n].write((slot, old, r, value));
-            n += 1;
-            feeds_through |= a.feeds_through;
+            for k in 0..t.count as usize {
+                let value = C::from_host(values[at + k]);
+                if let Err(e) = self.check_settable(&t, k, C::number(value)) {
+                    refusal = Some(e);
+                    break 'references;
+                }
+                let slot = t.slot as usize + k;
+                let sim = &mut self.sim;
+                let old = C::slots(&sim.store)[slot];
+                sim.exchange.record_input(C::number(old) != C::number(value));
+                C::slots_mut(&mut sim.store)[slot] = value;
+                written[n].write((slot, old));
+                n += 1;
+            }
+            at += t.count as usize;
+            feeds_through |= t.feeds_through;
         }
         // SAFETY: entries 0..n were written above.
-        let written = unsafe { std::slice::from_raw_parts(written.as_ptr() as *const (usize, T, u32, T), n) };
+        let written = unsafe { std::slice::from_raw_parts(written.as_ptr() as *const (usize, C::Stored), n) };
         let undo = |sim: &mut Simulation<M>| {
             // In reverse, so that a reference listed twice gets its first old value back.
-            for &(slot, old, _, _) in written.iter().rev().filter(|w| w.0 != usize::MAX) {
-                write(&mut sim.store, slot, old);
+            for &(slot, old) in written.iter().rev() {
+                C::slots_mut(&mut sim.store)[slot] = old;
             }
             sim.exchange = exchange_before;
         };
@@ -323,8 +527,7 @@ impl<M: Model> Instance<M> {
         }
         if general {
             undo(&mut self.sim);
-            let mut all = written.iter().map(|&(_, _, r, value)| (r, value)).chain(pairs);
-            return self.set_on_copy(&mut all, access, as_f64, read, write);
+            return self.set_on_copy::<C>(vrs, values);
         }
         if !feeds_through {
             return OK;
@@ -343,45 +546,27 @@ impl<M: Model> Instance<M> {
         OK
     }
 
-    /// Sets all values, or none: a few inputs between steps in place, anything else on a copy of
-    /// the store that the model checks before it is committed.
-    fn set<T: Copy>(
-        &mut self,
-        pairs: Pairs<T>,
-        access: Kind,
-        as_f64: impl Fn(T) -> f64,
-        read: impl Fn(&Store, usize) -> T,
-        write: impl Fn(&mut Store, usize, T),
-    ) -> Outcome {
-        if self.sim.state == State::StepComplete && pairs.len() <= IN_PLACE {
-            return self.set_few(pairs, access, as_f64, read, write);
-        }
-        self.set_on_copy(pairs, access, as_f64, read, write)
-    }
-
     /// Sets all values on a copy of the store, lets the model check the result, and commits it
     /// only if everything was accepted: a rejected call stores nothing.
-    fn set_on_copy<T: Copy>(
-        &mut self,
-        pairs: &mut dyn Iterator<Item = (u32, T)>,
-        access: Kind,
-        as_f64: impl Fn(T) -> f64,
-        read: impl Fn(&Store, usize) -> T,
-        write: impl Fn(&mut Store, usize, T),
-    ) -> Outcome {
+    fn set_on_copy<C: Column>(&mut self, vrs: &[u32], values: &[C::Host]) -> Outcome {
         let mut tentative = self.sim.store.clone();
         let mut exchange = self.sim.exchange;
         let (mut retune, mut feeds_through) = (false, false);
-        for (r, value) in pairs {
-            let v = self.lookup_kind(r, access)?;
-            self.check_settable(r, &v, as_f64(value))?;
-            let slot = v.slot as usize;
-            if v.causality == Causality::Input {
-                exchange.record_input(as_f64(read(&tentative, slot)) != as_f64(value));
+        let mut at = 0;
+        for &vr in vrs {
+            let t = self.target(vr);
+            for k in 0..t.count as usize {
+                let value = C::from_host(values[at + k]);
+                self.check_settable(&t, k, C::number(value))?;
+                let slot = t.slot as usize + k;
+                if t.causality == Causality::Input {
+                    exchange.record_input(C::number(C::slots(&tentative)[slot]) != C::number(value));
+                }
+                C::slots_mut(&mut tentative)[slot] = value;
             }
-            write(&mut tentative, slot, value);
-            retune |= v.causality == Causality::Parameter;
-            feeds_through |= v.feeds_through;
+            at += t.count as usize;
+            retune |= t.causality == Causality::Parameter;
+            feeds_through |= t.feeds_through;
         }
         // Inputs cannot make a parameter set invalid; only parameter changes need the model's check.
         if retune && self.sim.state == State::Instantiated {
@@ -436,6 +621,9 @@ impl<M: Model> Slave for Instance<M> {
     fn description(&self) -> &'static ModelDescription {
         self.description
     }
+    fn references(&self) -> &'static References {
+        self.references
+    }
     fn time(&self) -> f64 {
         self.sim.time
     }
@@ -481,24 +669,29 @@ impl<M: Model> Slave for Instance<M> {
         OK
     }
 
-    fn get_real(&mut self, refs: References, out: &mut dyn FnMut(f64)) -> Outcome {
-        self.get(refs, out, Kind::Real, |s, slot| s.real[slot])
+    fn get_real(&mut self, vrs: &[u32], values: CArrayMut<f64>) -> Outcome {
+        self.get::<Reals>(vrs, values)
     }
-    fn get_integer(&mut self, refs: References, out: &mut dyn FnMut(i32)) -> Outcome {
-        self.get(refs, out, Kind::Integer, |s, slot| s.integer[slot])
+    fn get_integer(&mut self, vrs: &[u32], values: CArrayMut<i32>) -> Outcome {
+        self.get::<Integers>(vrs, values)
     }
-    fn get_boolean(&mut self, refs: References, out: &mut dyn FnMut(bool)) -> Outcome {
-        self.get(refs, out, Kind::Boolean, |s, slot| s.boolean[slot])
+    fn get_boolean(&mut self, vrs: &[u32], values: BooleansMut) -> Outcome {
+        match values {
+            BooleansMut::Int(values) => self.get::<IntBooleans>(vrs, values),
+            BooleansMut::Byte(values) => self.get::<ByteBooleans>(vrs, values),
+        }
     }
-    fn set_real(&mut self, pairs: Pairs<f64>) -> Outcome {
-        self.set(pairs, Kind::Real, |x| x, |s, slot| s.real[slot], |s, slot, x| s.real[slot] = x)
+    fn set_real(&mut self, vrs: &[u32], values: CArray<f64>) -> Outcome {
+        self.set::<Reals>(vrs, values)
     }
-    fn set_integer(&mut self, pairs: Pairs<i32>) -> Outcome {
-        self.set(pairs, Kind::Integer, |x| x as f64, |s, slot| s.integer[slot], |s, slot, x| s.integer[slot] = x)
+    fn set_integer(&mut self, vrs: &[u32], values: CArray<i32>) -> Outcome {
+        self.set::<Integers>(vrs, values)
     }
-    fn set_boolean(&mut self, pairs: Pairs<bool>) -> Outcome {
-        // A Boolean has no range: as f64 it is only compared with its old value (changed or not).
-        self.set(pairs, Kind::Boolean, |b| b as u8 as f64, |s, slot| s.boolean[slot], |s, slot, b| s.boolean[slot] = b)
+    fn set_boolean(&mut self, vrs: &[u32], values: Booleans) -> Outcome {
+        match values {
+            Booleans::Int(values) => self.set::<IntBooleans>(vrs, values),
+            Booleans::Byte(values) => self.set::<ByteBooleans>(vrs, values),
+        }
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Outcome {
@@ -576,7 +769,8 @@ impl<M: Model> Slave for Instance<M> {
     }
 
     fn deserialize(&self, bytes: &[u8]) -> Result<Box<dyn Any + Send>, Failure> {
-        super::serialize::decode::<M>(bytes, self.description, self.resources, &self.start)
+        let named = |k: usize| self.named(k);
+        super::serialize::decode::<M>(bytes, self.description, self.resources, &self.start, &named)
             .map(|sim| Box::new(sim) as Box<dyn Any + Send>)
             .map_err(Failure::error)
     }

@@ -13,7 +13,7 @@
 //! ```
 
 use super::codec::{StateReader as Reader, StateWriter};
-use super::description::{Kind, ModelDescription, Variable};
+use super::description::{Kind, ModelDescription, Scalar};
 use super::lifecycle::State;
 use super::model::{Exchange, Model};
 use super::simulation::{check_value, Simulation};
@@ -67,12 +67,14 @@ fn count(r: &mut Reader, expected: usize, what: &str) -> Result<(), String> {
 }
 
 /// The simulation these bytes hold, for an instance of the model `description` describes, made
-/// from `resources`, whose start values are `start` (which give the counts of its values).
+/// from `resources`, whose start values are `start` (which give the counts of its values);
+/// `named` names a scalar (by its index) as the host's FMI version does.
 pub fn decode<M: Model>(
     bytes: &[u8],
     description: &ModelDescription,
     resources: M::Resources,
     start: &Store,
+    named: &dyn Fn(usize) -> String,
 ) -> Result<Simulation<M>, String> {
     if bytes.len() < MAGIC.len() + 4 || &bytes[..MAGIC.len()] != MAGIC {
         return Err("these bytes are not a serialized ftc-fmu state (bad magic)".into());
@@ -156,15 +158,16 @@ pub fn decode<M: Model>(
         ));
     }
     // Every value as strictly as a set of it: finite, in its declared range, a valid selector.
-    for v in &description.variables {
+    for (k, v) in description.scalars.iter().enumerate() {
         let value = match v.kind {
             Kind::Real => store.real[v.slot],
             Kind::Integer => store.integer[v.slot] as f64,
             Kind::Boolean => continue,
         };
         if !v.causality.computed() {
-            check_value(v, value)
-                .map_err(|why| format!("the serialized FMU state holds a value this model rejects: {why}"))?;
+            check_value(v, value).map_err(|why| {
+                format!("the serialized FMU state holds a value this model rejects: {}{why}", named(k))
+            })?;
         }
     }
     M::check(resources, store.values())
@@ -181,8 +184,8 @@ pub fn decode<M: Model>(
     if matches!(state, State::InitializationMode | State::StepComplete) && !outputs_stale {
         let mut outputs = store.clone();
         model.update_outputs(outputs.values_mut(), time, &exchange);
-        let computed = |v: &&Variable| v.kind == Kind::Real && v.causality.computed();
-        if let Some(v) = description.variables.iter().filter(computed).find(|v| !outputs.real[v.slot].is_finite()) {
+        let computed = |v: &&Scalar| v.kind == Kind::Real && v.causality.computed();
+        if let Some(v) = description.scalars.iter().filter(computed).find(|v| !outputs.real[v.slot].is_finite()) {
             return Err(format!(
                 "the serialized FMU state is rejected: with its values the output {} would be {}",
                 v.name,

@@ -3,7 +3,7 @@
 //! its outcome into a status, a log message and the next state; and the FMU states a host holds.
 //! A shell supplies only its table ([`Table`]) and what its instance handle holds ([`Hosted`]).
 
-use super::instance::{Failure, Outcome, Slave};
+use super::instance::{Component, Failure, Outcome, Slave};
 use super::lifecycle::State;
 use super::logger::Category;
 use super::panics;
@@ -30,6 +30,13 @@ pub trait Table: Copy + PartialEq + 'static {
 /// What a shell's instance handle holds.
 pub trait Hosted {
     fn slave(&mut self) -> &mut dyn Slave;
+}
+
+/// What an `fmi2Component` and an `fmi3Instance` point to.
+impl Hosted for Component {
+    fn slave(&mut self) -> &mut dyn Slave {
+        &mut **self
+    }
 }
 
 /// Runs one FMI call on an instance: the single place where the state machine, logging and

@@ -1,17 +1,18 @@
 //! What an instance simulates, apart from how a host talks to it: the state-machine state, the
 //! values, the model and its time. This is what an FMU state saves and a serialized one holds.
 
-use super::description::{Kind, Variable};
+use super::description::{Kind, Scalar};
 use super::lifecycle::State;
 use super::model::{Exchange, Model};
 use super::store::Store;
 use crate::core::num::Num;
 
 /// Why `value` is not a value `v` can hold (finite, inside its declared range): the same check
-/// for a set and for a deserialized state. Messages are built only on refusal: an accepted value
-/// allocates nothing.
-pub fn check_value(v: &Variable, value: f64) -> Result<(), String> {
-    let refuse = |why: String| Err(format!("{} (value reference {}){why}", v.name, v.value_reference));
+/// for a set and for a deserialized state. The refusal is what follows the scalar's name in a
+/// message (" = NaN is not a finite number"), which names it as the host's FMI version does.
+/// Messages are built only on refusal: an accepted value allocates nothing.
+pub fn check_value(v: &Scalar, value: f64) -> Result<(), String> {
+    let refuse = |why: String| Err(why);
     if !value.is_finite() {
         return refuse(format!(" = {} is not a finite number", Num(value)));
     }

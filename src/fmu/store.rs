@@ -17,15 +17,15 @@ pub struct Store {
 }
 
 impl Store {
-    /// The declared start values of `d`'s variables, each at its slot; a computed variable
-    /// (which has no start) holds 0 until the model computes it.
+    /// The declared start values of `d`'s scalars, each at its slot, and of the slots no variable
+    /// names; a computed scalar (which has no start) holds 0 until the model computes it.
     pub fn start(d: &ModelDescription) -> Store {
         let mut store = Store {
             real: vec![0.0; d.count(Kind::Real)],
             integer: vec![0; d.count(Kind::Integer)],
             boolean: vec![false; d.count(Kind::Boolean)],
         };
-        let starts = d.variables.iter().map(|v| (v.kind, v.slot, v.start));
+        let starts = d.scalars.iter().map(|s| (s.kind, s.slot, s.start));
         for (kind, slot, start) in starts.chain(d.unnamed_starts().iter().copied()) {
             match kind {
                 Kind::Real => store.real[slot] = start,

@@ -4,17 +4,13 @@
 
 use crate::fmu::description::ModelDescription;
 use crate::fmu::edition::FmiVersion;
-use crate::fmu::instance::{Dialect, Instance, Slave};
-use crate::fmu::logger::Logger;
+use crate::fmu::instance::{Component, Host, Instance};
 use crate::fmu::model::{FixedModel, Model};
-
-/// What a shell holds per instance.
-pub type Component = Box<dyn Slave>;
 
 /// One model: its interface, how to make an instance, and what its FMU carries.
 pub struct ModelEntry {
     pub description: fn() -> &'static ModelDescription,
-    pub(crate) instantiate: fn(Logger, &'static Dialect) -> Result<Component, String>,
+    pub(crate) instantiate: fn(Host) -> Result<Component, String>,
     /// The documentation's overview, as HTML.
     pub overview: &'static str,
     /// Files the FMU carries under resources/ (name, bytes).
@@ -39,16 +35,16 @@ impl ModelEntry {
     }
 }
 
-/// An instance of `M` as `description` describes it, made from `resources`, boxed for a shell.
+/// An instance of `M` as `description` describes it, for `host`, made from `resources`, boxed
+/// for a shell.
 pub(crate) fn boxed<M: Model>(
-    logger: Logger,
-    dialect: &'static Dialect,
+    host: Host,
     description: &'static ModelDescription,
     resources: M::Resources,
 ) -> Result<Component, String> {
-    Ok(Box::new(Instance::<M>::new(logger, dialect, description, resources)?))
+    Ok(Box::new(Instance::<M>::new(host, description, resources)?))
 }
 
-fn instantiate_with<M: FixedModel>(logger: Logger, dialect: &'static Dialect) -> Result<Component, String> {
-    boxed::<M>(logger, dialect, M::description(), M::Resources::default())
+fn instantiate_with<M: FixedModel>(host: Host) -> Result<Component, String> {
+    boxed::<M>(host, M::description(), M::Resources::default())
 }

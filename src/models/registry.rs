@@ -3,11 +3,10 @@
 //! entry, and the tests find the models here. Robots from a URDF are built from the FMU's
 //! resources instead (their interface is the URDF's).
 
-use super::entry::{boxed, Component, ModelEntry};
+use super::entry::{boxed, ModelEntry};
 use super::robot::{self, RobotClosedLoop, RobotController, RobotPlant, RobotSpec, Role};
 use super::{closed_loop, controller, pass_through, plant};
-use crate::fmu::instance::Dialect;
-use crate::fmu::logger::Logger;
+use crate::fmu::instance::{Component, Host};
 use std::path::Path;
 
 /// Every model of this library with a fixed interface.
@@ -18,20 +17,15 @@ pub fn model(identifier: &str) -> Option<&'static ModelEntry> {
     MODELS.iter().copied().find(|m| (m.description)().model_identifier == identifier)
 }
 
-/// An instance of the model whose description has this GUID, or why there is none. `resources`
-/// is the FMU's unpacked `resources/` folder, if the host gave one (a robot's FMUs keep their
-/// arm there).
-pub fn instantiate(
-    guid: &str,
-    resources: Option<&Path>,
-    logger: Logger,
-    dialect: &'static Dialect,
-) -> Result<Component, String> {
+/// An instance for `host` of the model whose description has this GUID, or why there is none.
+/// `resources` is the FMU's unpacked `resources/` folder, if the host gave one (a robot's FMUs
+/// keep their arm there).
+pub fn instantiate(guid: &str, resources: Option<&Path>, host: Host) -> Result<Component, String> {
     if let Some(entry) = MODELS.iter().find(|m| (m.description)().guid == guid) {
-        return (entry.instantiate)(logger, dialect);
+        return (entry.instantiate)(host);
     }
     match resources.filter(|r| r.join(robot::SETTINGS_RESOURCE).is_file()) {
-        Some(resources) => robot_instance(guid, resources, logger, dialect),
+        Some(resources) => robot_instance(guid, resources, host),
         None => {
             let known: Vec<String> = MODELS
                 .iter()
@@ -50,12 +44,7 @@ pub fn instantiate(
 
 /// A robot FMU's instance: its interface rebuilt from the URDF in its resources, which must
 /// give the GUID the host loaded.
-fn robot_instance(
-    guid: &str,
-    resources: &Path,
-    logger: Logger,
-    dialect: &'static Dialect,
-) -> Result<Component, String> {
+fn robot_instance(guid: &str, resources: &Path, host: Host) -> Result<Component, String> {
     let spec = RobotSpec::from_resources(resources)?;
     // The GUID is checked before an interface is kept for the process.
     let Some(role) = Role::ALL.into_iter().find(|&role| robot::describe(role, &spec).guid == guid) else {
@@ -73,9 +62,9 @@ fn robot_instance(
     macro_rules! dispatch {
         ($($n:literal)*) => {
             match (role, arm.joints.len()) {
-                $((Role::Controller, $n) => boxed::<RobotController<$n>>(logger, dialect, d, arm),
-                  (Role::Plant, $n) => boxed::<RobotPlant<$n>>(logger, dialect, d, arm),
-                  (Role::ClosedLoop, $n) => boxed::<RobotClosedLoop<$n>>(logger, dialect, d, (arm, arm)),)*
+                $((Role::Controller, $n) => boxed::<RobotController<$n>>(host, d, arm),
+                  (Role::Plant, $n) => boxed::<RobotPlant<$n>>(host, d, arm),
+                  (Role::ClosedLoop, $n) => boxed::<RobotClosedLoop<$n>>(host, d, (arm, arm)),)*
                 (_, n) => Err(format!("robot FMUs have 1 to {} joints, this one {n}", robot::MAX_JOINTS)),
             }
         };

@@ -355,8 +355,8 @@ impl Crafted {
 
 impl Which {
     /// The variable of this name (its store slot, kind, range).
-    pub fn variable(self, name: &str) -> &'static ftc_fmu::fmu::description::Variable {
-        self.description().variables.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}"))
+    pub fn variable(self, name: &str) -> &'static ftc_fmu::fmu::description::Scalar {
+        self.description().scalars.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}"))
     }
     pub fn description(self) -> &'static ftc_fmu::fmu::description::ModelDescription {
         match self {

@@ -5,9 +5,9 @@
 #![allow(dead_code)]
 
 use fmi_sys::fmi3::*;
-use ftc_fmu::fmi3::layout::{Flavour, Layout};
 use ftc_fmu::fmi3::*;
-use ftc_fmu::fmu::description::ModelDescription;
+use ftc_fmu::fmu::description::{Causality, Kind, ModelDescription, Scalar, TIME, TIME_NAME};
+use ftc_fmu::fmu::edition::{Edition, Flavour};
 use ftc_fmu::fmu::model::FixedModel;
 use ftc_fmu::models::closed_loop::ArmClosedLoop;
 use ftc_fmu::models::controller::ArmController;
@@ -149,10 +149,62 @@ impl Which {
     }
 }
 
+/// One FMI 3.0 variable as a host reads it from the description of a flavour: its name, value
+/// reference and scalars.
+#[derive(Debug)]
+pub struct Fmi3Variable {
+    pub name: &'static str,
+    pub value_reference: u32,
+    pub elements: Vec<&'static Scalar>,
+    pub array: bool,
+}
+
+impl Fmi3Variable {
+    pub fn kind(&self) -> Kind {
+        self.elements[0].kind
+    }
+    pub fn causality(&self) -> Causality {
+        self.elements[0].causality
+    }
+    /// How many values a get or set of it moves.
+    pub fn size(&self) -> usize {
+        self.elements.len()
+    }
+}
+
+/// A model's FMI 3.0 variables in one flavour (`time` left out), as its edition numbers them.
+#[derive(Debug)]
+pub struct Layout {
+    pub variables: Vec<Fmi3Variable>,
+}
+
+impl Layout {
+    pub fn new(d: &'static ModelDescription, flavour: Flavour) -> Layout {
+        let references = d.references(Edition::Fmi3(flavour));
+        let variables = references
+            .iter()
+            .filter(|(_, t)| t.causality != Causality::Independent)
+            .map(|(vr, t)| Fmi3Variable {
+                name: d.name_of(t),
+                value_reference: vr,
+                elements: d.scalars[t.scalars()].iter().collect(),
+                array: t.array,
+            })
+            .collect();
+        Layout { variables }
+    }
+    pub fn get(&self, vr: u32) -> Option<&Fmi3Variable> {
+        self.variables.iter().find(|v| v.value_reference == vr)
+    }
+    pub fn by_name(&self, name: &str) -> Option<&Fmi3Variable> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+}
+
 /// A variable's value reference and how many values it holds, `time` too, as `layout` declares it.
 fn find(layout: &Layout, name: &str) -> (u32, usize) {
-    if name == ftc_fmu::fmi3::layout::TIME_NAME {
-        return (ftc_fmu::fmi3::layout::TIME, 1);
+    if name == TIME_NAME {
+        return (TIME, 1);
     }
     let v = layout.by_name(name).unwrap_or_else(|| panic!("no FMI 3.0 variable {name}"));
     (v.value_reference, v.size())

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="ArmController"
-  instantiationToken="{08b0535d-a3cb-0177-3673-4ca18997897b}+scalars"
+  instantiationToken="{e3324b2e-1dca-a201-a367-c7008c6f551b}+scalars"
   description="Extended state observer and computed-torque fault-tolerant controller for a 2-DOF robot arm (Tran et al., Actuators 2024, 13, 207)"
   author="ftc-fmu"
   version="0.1.0"

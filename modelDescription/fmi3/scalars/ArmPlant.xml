@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="ArmPlant"
-  instantiationToken="{79d588e0-5080-adf2-488a-0e1b20c4afcb}+scalars"
+  instantiationToken="{abd64ccb-1f30-e9de-b7b7-5f2b9d73fbdc}+scalars"
   description="2-DOF planar robot arm with friction, disturbance and injected actuator faults (Tran et al., Actuators 2024, 13, 207), integrated with RK4 substeps between communication points"
   author="ftc-fmu"
   version="0.1.0"

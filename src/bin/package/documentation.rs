@@ -1,7 +1,7 @@
 //! documentation/index.html of an FMU, for either FMI version: what the model is, the paper, the
 //! platforms, every variable, the FMI 3.0 arrays, and how to wire the two FMUs.
 
-use ftc_fmu::fmu::description::{Kind, ModelDescription};
+use ftc_fmu::fmu::description::{Causality, Kind, ModelDescription, TIME, TIME_NAME};
 use ftc_fmu::fmu::edition::{Edition, Flavour, FmiVersion};
 use ftc_fmu::fmu::xml::{self, escape, fmi3};
 
@@ -83,59 +83,38 @@ pub fn index(edition: Edition, d: &ModelDescription, page: &Page, folders: &[&st
         FmiVersion::Fmi3 => (
             "FMI 3.0",
             "instantiationToken",
-            format!(
-                "<p>The independent variable is <code>{}</code> (value reference {}).</p>\n",
-                fmi3::TIME_NAME,
-                fmi3::TIME
-            ),
+            format!("<p>The independent variable is <code>{}</code> (value reference {}).</p>\n", TIME_NAME, TIME),
         ),
     };
-    let variables = match edition {
-        Edition::Fmi2 => d
-            .variables
-            .iter()
-            .map(|v| fmi3::Fmi3Variable {
-                name: &v.name,
-                value_reference: v.value_reference,
-                description: &v.description,
-                elements: vec![v],
-                array: false,
-            })
-            .collect(),
-        Edition::Fmi3(flavour) => fmi3::variables(d, flavour),
-    };
-    for v in &variables {
-        let first = v.first();
-        let type_text = if v.array {
-            format!("{}[{}]", kind_name(version, v.kind()), v.size())
+    let references = d.references(edition);
+    for (vr, t) in references.iter().filter(|(_, t)| t.causality != Causality::Independent) {
+        let elements = &d.scalars[t.scalars()];
+        let first = &elements[0];
+        let type_text = if t.array {
+            format!("{}[{}]", kind_name(version, t.kind), t.count)
         } else {
-            kind_name(version, v.kind()).to_string()
+            kind_name(version, t.kind).to_string()
         };
-        let start = if v.computed() {
+        let start = if t.causality.computed() {
             String::new()
         } else {
-            v.elements.iter().map(|e| xml::value(e.kind, e.start)).collect::<Vec<_>>().join(" ")
+            elements.iter().map(|e| xml::value(e.kind, e.start)).collect::<Vec<_>>().join(" ")
         };
         rows.push_str(&format!(
-            "<tr><td><code>{}</code></td><td>{}</td><td>{} ({})</td><td>{type_text}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-            escape(v.name),
-            v.value_reference,
+            "<tr><td><code>{}</code></td><td>{vr}</td><td>{} ({})</td><td>{type_text}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            escape(d.name_of(t)),
             xml::causality_name(first.causality),
             xml::variability_name(first.variability),
             escape(&first.unit),
             escape(&start),
-            escape(v.description)
+            escape(d.description_of(t))
         ));
-        if v.array {
-            let elements: Vec<String> = v
-                .elements
-                .iter()
-                .map(|e| format!("<code>{}</code> ({})", escape(&e.name), e.value_reference))
-                .collect();
+        if t.array {
+            let elements: Vec<String> =
+                elements.iter().map(|e| format!("<code>{}</code> ({})", escape(&e.name), e.value_reference)).collect();
             arrays.push_str(&format!(
-                "<tr><td><code>{}</code></td><td>{}</td><td>{}</td></tr>\n",
-                escape(v.name),
-                v.value_reference,
+                "<tr><td><code>{}</code></td><td>{vr}</td><td>{}</td></tr>\n",
+                escape(d.name_of(t)),
                 elements.join(", ")
             ));
         }

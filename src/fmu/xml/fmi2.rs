@@ -17,7 +17,7 @@ fn dependency_attributes(d: &ModelDescription, deps: &Dependencies, listed: impl
     let knowns: Vec<String> = deps
         .knowns
         .iter()
-        .filter(|&&k| d.variable(k).is_some_and(|v| listed(v.causality)))
+        .filter(|&&k| d.scalar(k).is_some_and(|v| listed(v.causality)))
         .map(|k| k.to_string())
         .collect();
     if knowns.is_empty() {
@@ -45,7 +45,7 @@ pub fn model_description(d: &ModelDescription) -> String {
     )
     .unwrap();
     writeln!(x, "  <UnitDefinitions>").unwrap();
-    for unit in distinct(d.variables.iter().map(|v| v.unit.as_str())) {
+    for unit in distinct(d.scalars.iter().map(|v| v.unit.as_str())) {
         writeln!(x, r#"    <Unit name="{}"><BaseUnit {}/></Unit>"#, escape(unit), base_unit_attributes(unit)).unwrap();
     }
     writeln!(x, "  </UnitDefinitions>").unwrap();
@@ -64,7 +64,7 @@ pub fn model_description(d: &ModelDescription) -> String {
     )
     .unwrap();
     writeln!(x, "  <ModelVariables>").unwrap();
-    for v in &d.variables {
+    for v in &d.scalars {
         let mut attributes = String::new();
         if !v.unit.is_empty() {
             write!(attributes, r#" unit="{}""#, escape(&v.unit)).unwrap();
@@ -102,7 +102,7 @@ pub fn model_description(d: &ModelDescription) -> String {
     writeln!(x, "  </ModelVariables>").unwrap();
     writeln!(x, "  <ModelStructure>").unwrap();
     writeln!(x, "    <Outputs>").unwrap();
-    for v in d.variables.iter().filter(|v| v.causality == Causality::Output) {
+    for v in d.scalars.iter().filter(|v| v.causality == Causality::Output) {
         let deps = dependency_attributes(d, &v.dependencies, |c| c == Causality::Input);
         writeln!(x, r#"      <Unknown index="{}"{deps}/>"#, v.value_reference).unwrap();
     }

@@ -51,6 +51,7 @@ pub fn causality_name(c: Causality) -> &'static str {
         Causality::Output => "output",
         Causality::Parameter => "parameter",
         Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Independent => "independent",
     }
 }
 

@@ -5,7 +5,7 @@
 //! have.
 
 use super::{base_unit_attributes, escape, number};
-use crate::fmu::description::{Causality, Kind, ModelDescription, Variable};
+use crate::fmu::description::{Causality, Kind, ModelDescription, Scalar};
 use crate::fmu::units::distinct;
 use std::fmt::Write as _;
 
@@ -95,7 +95,7 @@ fn kind_name(kind: Kind) -> &'static str {
 /// The variable of `models` a parameter names, checked: a parameter of that type, its value
 /// inside the declared range. With one model the name is the variable's; with several it is
 /// `component.variable`.
-pub fn check_parameter<'d>(models: &[(&str, &'d ModelDescription)], p: &Parameter) -> Result<&'d Variable, String> {
+pub fn check_parameter<'d>(models: &[(&str, &'d ModelDescription)], p: &Parameter) -> Result<&'d Scalar, String> {
     let (model, name) = match models {
         [(_, only)] => (*only, p.name.as_str()),
         _ => {
@@ -113,7 +113,7 @@ pub fn check_parameter<'d>(models: &[(&str, &'d ModelDescription)], p: &Paramete
         }
     };
     let v = model
-        .by_name(name)
+        .scalar_named(name)
         .ok_or_else(|| format!("{:?}: {} has no variable {name:?}", p.name, model.model_identifier))?;
     if v.causality != Causality::Parameter {
         return Err(format!("{:?} is not a parameter of {}", p.name, model.model_identifier));
@@ -174,14 +174,14 @@ pub fn parameter_set(set: &ParameterSet) -> String {
 /// The SystemStructure.ssd of a system; refuses connectors and connections its components'
 /// descriptions do not support.
 pub fn system_structure(system: &System) -> Result<String, String> {
-    let connector = |element: &str, name: &str| -> Result<&Variable, String> {
+    let connector = |element: &str, name: &str| -> Result<&Scalar, String> {
         let c =
             system.components.iter().find(|c| c.name == element).ok_or_else(|| format!("no component {element:?}"))?;
         if !c.connectors.iter().any(|n| n == name) {
             return Err(format!("{element}.{name} has no connector"));
         }
         c.model
-            .by_name(name)
+            .scalar_named(name)
             .ok_or_else(|| format!("component {element:?} ({}) has no variable {name:?}", c.model.model_identifier))
     };
     let mut xml = format!(
