@@ -69,10 +69,14 @@ pub const fn monitor(joints: usize) -> Declaration {
     Declaration { entries: MONITOR, variant: ALL_VARIANTS, joints }
 }
 
+/// The parts of a loop by name: the prefixes of their variables in the loop, and their
+/// components' names in its SSP system.
+pub const PARTS: [&str; 2] = ["controller", "plant"];
+
 /// The parts of a loop and the wires between them, as compose() takes them: the controller under
 /// `controller.`, the plant under `plant.`, plant q → controller q, controller tau → plant tau.
 pub fn parts<'d>(controller: &'d ModelDescription, plant: &'d ModelDescription) -> [Part<'d>; 2] {
-    [Part { prefix: "controller", description: controller }, Part { prefix: "plant", description: plant }]
+    [Part { prefix: PARTS[0], description: controller }, Part { prefix: PARTS[1], description: plant }]
 }
 pub const WIRES: [Wire; 2] =
     [Wire { from: 1, output: "q", to: 0, input: "q" }, Wire { from: 0, output: "tau", to: 1, input: "tau" }];

@@ -659,7 +659,7 @@ const OVERVIEW: &str = "The extended state observer (ESO, eq. 5) estimates the j
             compensator (Appendix A), or the paper's proposed compensator (eq. 16). The torque <code>tau</code> \
             depends directly on the input <code>q</code>: set <code>q</code>, then read <code>tau</code>, then step. \
             It is a sampled controller with its own period <code>sample_period</code> (1 ms, the paper's 1 kHz): any \
-            <code>fmi2DoStep</code> runs the ticks in its interval, one forward-Euler step of the observer each, with \
+            communication step runs the ticks in its interval, one forward-Euler step of the observer each, with \
             <code>q</code> and <code>tau</code> held; between ticks the last command is held. Until the first step the \
             observer's position estimate follows the <code>q</code> set last, so set <code>q</code> before stepping. \
             Masters that hand over inputs after stepping (Jacobi, e.g. libcosim) should set <code>input_delay</code> = 1: \

@@ -12,6 +12,7 @@ pub mod plant;
 pub mod presets;
 pub mod registry;
 pub mod robot;
+pub mod system;
 
 use crate::core::arm2::TwoLinkArm;
 use crate::core::num::Nums;

@@ -18,7 +18,8 @@
 //! `init(parameter_set=...)`, and fmpy's SSP master none (python/ftc/ssp.py hands it the set).
 //! A single archive binding every set would apply them all, or the first, in the first two.
 //!
-//! The files are written by ftc_fmu::fmu::xml::ssp from the models' descriptions, which check
+//! The system itself is ftc_fmu::models::system's (the loop's wires between the two FMUs). The
+//! files are written by ftc_fmu::fmu::xml::ssp from the models' descriptions, which check
 //! every connector, connection and parameter before anything is written; each archive is written
 //! to a temporary file and renamed, with fixed timestamps, so that it is reproducible and never
 //! left half-written (nor stale: a run removes every archive of the run before first, and a
@@ -27,46 +28,15 @@
 //! A robot packaged from a URDF gets the same: `<NAME>Loop.ssp` of its controller and plant
 //! FMUs, with the paper's cases as its sets (`<NAME>Loop_<set>.ssp`).
 
-use ftc_fmu::fmu::description::ModelDescription;
 use ftc_fmu::fmu::xml::ssp::{
-    check_parameter, parameter_set, system_structure, Binding, Component, Connection, Parameter, ParameterSet, System,
-    Value,
+    check_parameter, parameter_set, system_structure, Binding, Parameter, ParameterSet, System, Value,
 };
-use ftc_fmu::models::{controller, plant, presets::PRESETS};
+use ftc_fmu::models::presets::PRESETS;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use zip::write::SimpleFileOptions;
 
-pub const SYSTEM: &str = "ArmLoop";
-
-/// A closed loop of a controller and a plant FMU, as one SSP system.
-pub struct Loop<'d> {
-    /// The system's name and the archives' (`<name>.ssp`, `<name>_<set>.ssp`).
-    pub name: String,
-    pub controller: &'d ModelDescription,
-    pub plant: &'d ModelDescription,
-    pub joints: usize,
-    /// What the loop is (the start of the system's description).
-    pub what: String,
-    /// The controller presets are the paper's arm's; a robot gets the cases only.
-    pub presets: bool,
-}
-
-impl Loop<'static> {
-    /// The paper's: ArmLoop of ArmController and ArmPlant.
-    pub fn paper() -> Loop<'static> {
-        Loop {
-            name: SYSTEM.into(),
-            controller: &controller::DESCRIPTION,
-            plant: &plant::DESCRIPTION,
-            joints: 2,
-            what: "The closed loop of Tran et al. (Actuators 2024, 13, 207): the observer-based fault-tolerant \
-                   controller and the 2-DOF arm"
-                .into(),
-            presets: true,
-        }
-    }
-}
+pub use ftc_fmu::models::system::{Loop, SYSTEM};
 
 fn integer(name: &str, value: i32) -> Parameter {
     Parameter { name: name.into(), value: Value::Integer(value), unit: None }
@@ -102,49 +72,6 @@ fn case_sets() -> Vec<ParameterSet> {
     ]
 }
 
-/// The closed loop of the two FMUs: the plant's q feeds the controller, whose torque feeds the
-/// plant; the controller's q_des has a connector too, for recording the tracking error. Nothing
-/// is bound.
-fn system<'d>(l: &Loop<'d>) -> System<'d> {
-    let (c, p) = (l.controller, l.plant);
-    let n = l.joints;
-    let joints = |base: &str| (1..=n).map(|i| format!("{base}[{i}]")).collect::<Vec<_>>();
-    let connectors = |bases: &[&str]| bases.iter().flat_map(|b| joints(b)).collect::<Vec<_>>();
-    let mut connections = Vec::new();
-    for (q, tau) in joints("q").into_iter().zip(joints("tau")) {
-        connections.push(Connection { from: ("plant", q.clone()), to: ("controller", q) });
-        connections.push(Connection { from: ("controller", tau.clone()), to: ("plant", tau) });
-    }
-    System {
-        name: l.name.clone(),
-        description: format!(
-            "{}. Parameter sets under resources/, names component-qualified, to be applied by the master (not \
-             bound; {}_<set>.ssp binds one): at every communication point the plant's q feeds the controller, whose \
-             torque tau (direct feedthrough from q) feeds the plant",
-            l.what, l.name
-        ),
-        components: vec![
-            Component {
-                name: "controller",
-                model: c,
-                source: format!("resources/{}.fmu", c.model_identifier),
-                connectors: connectors(&["q", "tau", "q_des"]),
-                bindings: Vec::new(),
-            },
-            Component {
-                name: "plant",
-                model: p,
-                source: format!("resources/{}.fmu", p.model_identifier),
-                connectors: connectors(&["tau", "q"]),
-                bindings: Vec::new(),
-            },
-        ],
-        connections,
-        step: c.experiment.step,
-        stop: c.experiment.stop,
-    }
-}
-
 /// Every set, checked against the components' descriptions.
 fn sets(l: &Loop) -> Result<Vec<ParameterSet>, String> {
     let models = [("controller", l.controller), ("plant", l.plant)];
@@ -166,7 +93,7 @@ fn sets(l: &Loop) -> Result<Vec<ParameterSet>, String> {
 /// The system with `set` bound: each component gets the set's parameters that name it, under
 /// their names in the component, in resources/<set>/<component>.ssv of the same name.
 fn bound<'d>(l: &Loop<'d>, set: &ParameterSet) -> Result<System<'d>, String> {
-    let mut system = system(l);
+    let mut system = l.system();
     let components: Vec<&str> = system.components.iter().map(|c| c.name).collect();
     for p in &set.parameters {
         if !p.name.split_once('.').is_some_and(|(element, _)| components.contains(&element)) {
@@ -204,7 +131,7 @@ struct Contents {
 /// ArmLoop.ssp's contents: every set unbound, under resources/<name>.ssv.
 fn unbound(l: &Loop, sets: &[ParameterSet]) -> Result<Contents, String> {
     Ok(Contents {
-        ssd: system_structure(&system(l))?,
+        ssd: system_structure(&l.system())?,
         sets: sets.iter().map(|s| (format!("resources/{}.ssv", s.name), parameter_set(s))).collect(),
     })
 }
@@ -290,7 +217,7 @@ pub fn write(l: &Loop, fmu_dir: &Path, out_dir: &Path) -> Result<PathBuf, String
         .map(|s| Ok((format!("{}_{}", l.name, s.name), with_bound(l, s)?)))
         .collect::<Result<Vec<_>, String>>()?;
     let mut fmus = Vec::new();
-    for c in &system(l).components {
+    for c in &l.system().components {
         let name = format!("{}.fmu", c.model.model_identifier);
         let path = fmu_dir.join(&name);
         let bytes =

@@ -1,10 +1,12 @@
 //! The files written from a [`ModelDescription`](super::description::ModelDescription), one
-//! writer per format: FMI 2.0 and FMI 3.0 modelDescription.xml and the SSP's SSD and SSV files.
+//! writer per format: FMI 2.0 and FMI 3.0 modelDescription.xml, the SSP's SSD and SSV files, and
+//! an FMU's documentation/index.html.
 //! They share the text rules below, so that whatever a name or a description holds, every file
 //! written is well-formed XML.
 
 pub mod fmi2;
 pub mod fmi3;
+pub mod html;
 pub mod ssp;
 
 use super::description::{Causality, Kind, Variability};
