@@ -21,6 +21,9 @@ use std::mem::MaybeUninit;
 
 const OK: Outcome = Ok(Status::Ok);
 
+/// What the hot path of a set returns where a reference or the count is wrong: never shown, since [`Instance::first_refusal`] then names the reference or the count.
+const UNREACHED: Failure = Failure { status: Status::Error, message: String::new() };
+
 /// Relative tolerance for comparing communication points, for the rounding of t + h; never
 /// more than `STEP_FRACTION` of the step, so that it cannot swallow whole samples at large t.
 const TIME_TOLERANCE: f64 = 1e-9;
@@ -194,6 +197,37 @@ macro_rules! booleans {
 booleans!(IntBooleans, i32);
 booleans!(ByteBooleans, u8);
 
+/// What `vr` names in `references` for a set of `kind`, if it may be set at all (not the
+/// independent variable) and its values end within the `n_values` the host gave, after the `at`
+/// before them: the check of every reference on the hot path of a set, a bounds check and a few
+/// compares. Where it fails, [`Instance::first_refusal`] says why.
+#[inline]
+fn usable(references: &'static References, vr: u32, kind: Kind, at: usize, n_values: usize) -> Option<&'static Target> {
+    match references.get(vr) {
+        Some(t) if t.kind == kind && !unusable(t, true, false) && at + t.count as usize <= n_values => Some(t),
+        _ => None,
+    }
+}
+
+/// What no get or set of the right kind may do: set the independent variable, or read a computed
+/// variable before initialisation has computed it.
+#[inline]
+fn unusable(t: &Target, set: bool, instantiated: bool) -> bool {
+    if set {
+        t.causality == Causality::Independent
+    } else {
+        instantiated && t.causality.computed()
+    }
+}
+
+/// Whether `value` may be set now into the target `t` (past initialisation where `initialised`):
+/// not computed, not a fixed parameter once initialised, finite and inside its range.
+#[inline]
+fn settable(t: &Target, value: f64, initialised: bool) -> bool {
+    let fixed_too_late = t.causality == Causality::Parameter && t.variability == Variability::Fixed && initialised;
+    !(t.causality.computed() || fixed_too_late) && t.admits(value)
+}
+
 /// What a shell holds per instance.
 pub type Component = Box<dyn Slave>;
 
@@ -265,23 +299,32 @@ impl<M: Model> Instance<M> {
         Ok(Instance { logger, dialect, description, references, resources, sim, start })
     }
 
-    /// What `vr` names, once `resolve` accepted it.
+    /// Why a get or set was refused, in the order the standards read a call: an unknown
+    /// reference, one of another type or not usable now, the count of values — and only where
+    /// all those are right, `found`, what the call ran into (a value refused, the host's array,
+    /// the model). A set checks as it writes (and undoes what it wrote on refusal); this, out of
+    /// line, says why it stopped, as if everything had been checked first.
+    #[cold]
+    #[inline(never)]
+    fn first_refusal(&self, vrs: &[u32], n_values: usize, kind: Kind, set: bool, found: Failure) -> Failure {
+        self.resolve(vrs, n_values, kind, set).err().unwrap_or(found)
+    }
+
+    /// What `vrs` names, once `resolve` accepted it.
     #[inline]
-    fn target(&self, vr: u32) -> Target {
-        *self.references.get(vr).expect("resolved before")
+    fn target(&self, vr: u32) -> &'static Target {
+        self.references.get(vr).expect("resolved before")
     }
 
     /// Checks what `vrs` name for a get (or, with `set`, a set) of `kind` now, and that they hold
-    /// `n_values` values in all: before any value is read or written, and allocating nothing.
-    /// The refusal is built out of line: the hot path is a bounds check and a compare per
-    /// reference.
+    /// `n_values` values in all, allocating nothing: the refusal is built out of line.
     #[inline]
     fn resolve(&self, vrs: &[u32], n_values: usize, kind: Kind, set: bool) -> Result<(), Failure> {
         let instantiated = self.sim.state == State::Instantiated;
         let mut expected = 0usize;
         for &vr in vrs {
             match self.references.get(vr) {
-                Some(t) if t.kind == kind && !self.unusable(t, set, instantiated) => expected += t.count as usize,
+                Some(t) if t.kind == kind && !unusable(t, set, instantiated) => expected += t.count as usize,
                 _ => return Err(self.wrong_reference(vr, kind, set)),
             }
         }
@@ -289,17 +332,6 @@ impl<M: Model> Instance<M> {
             return Err(self.wrong_count(vrs, expected, n_values));
         }
         Ok(())
-    }
-
-    /// What no get or set of the right kind may do: set the independent variable, or read a
-    /// computed variable before initialisation has computed it.
-    #[inline]
-    fn unusable(&self, t: &Target, set: bool, instantiated: bool) -> bool {
-        if set {
-            t.causality == Causality::Independent
-        } else {
-            instantiated && t.causality.computed()
-        }
     }
 
     /// A scalar as the host's version names it.
@@ -369,11 +401,13 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
+    /// Everything is checked before the host's array is written: a refused get leaves it as it was.
     fn get<C: Column>(&mut self, vrs: &[u32], values: CArrayMut<C::Host>) -> Outcome {
         self.resolve(vrs, values.len(), C::KIND, false)?;
         let values = values.slice()?;
         self.refresh_outputs()?;
         let (mut at, mut outputs) = (0, false);
+        let stored = C::slots(&self.sim.store);
         for &vr in vrs {
             let t = self.target(vr);
             if t.causality == Causality::Independent {
@@ -382,9 +416,13 @@ impl<M: Model> Instance<M> {
                 continue;
             }
             let (slot, n) = (t.slot as usize, t.count as usize);
-            let stored = &C::slots(&self.sim.store)[slot..slot + n];
-            for (out, &x) in values[at..at + n].iter_mut().zip(stored) {
-                *out = C::to_host(x);
+            if n == 1 {
+                // One value per reference: FMI 2.0's every call, and FMI 3.0's scalars.
+                values[at] = C::to_host(stored[slot]);
+            } else {
+                for (out, &x) in values[at..at + n].iter_mut().zip(&stored[slot..slot + n]) {
+                    *out = C::to_host(x);
+                }
             }
             at += n;
             outputs |= t.causality == Causality::Output;
@@ -417,13 +455,16 @@ impl<M: Model> Instance<M> {
     /// `value`. Messages are built only on refusal: an accepted set allocates nothing.
     #[inline]
     fn check_settable(&self, t: &Target, k: usize, value: f64) -> Result<(), Failure> {
-        let fixed_too_late = t.causality == Causality::Parameter
-            && t.variability == Variability::Fixed
-            && !matches!(self.sim.state, State::Instantiated | State::InitializationMode);
-        if t.causality.computed() || fixed_too_late || !t.admits(value) {
+        if !settable(t, value, self.initialised()) {
             return Err(self.not_settable(t.first as usize + k, value));
         }
         Ok(())
+    }
+
+    /// Past initialisation, where fixed parameters keep their values.
+    #[inline]
+    fn initialised(&self) -> bool {
+        !matches!(self.sim.state, State::Instantiated | State::InitializationMode)
     }
 
     #[cold]
@@ -469,12 +510,15 @@ impl<M: Model> Instance<M> {
     /// Sets all values, or none: a few inputs between steps in place, anything else on a copy of
     /// the store that the model checks before it is committed.
     fn set<C: Column>(&mut self, vrs: &[u32], values: CArray<C::Host>) -> Outcome {
-        self.resolve(vrs, values.len(), C::KIND, true)?;
-        let values = values.slice()?;
-        if self.sim.state == State::StepComplete && values.len() <= IN_PLACE {
-            return self.set_in_place::<C>(vrs, values);
-        }
-        self.set_on_copy::<C>(vrs, values)
+        let n_values = values.len();
+        let outcome = match values.slice() {
+            Ok(values) if self.sim.state == State::StepComplete && values.len() <= IN_PLACE => {
+                self.set_in_place::<C>(vrs, values)
+            }
+            Ok(values) => self.set_on_copy::<C>(vrs, values),
+            Err(e) => Err(e),
+        };
+        outcome.map_err(|found| self.first_refusal(vrs, n_values, C::KIND, true, found))
     }
 
     /// The hot path of a master loop, a few inputs set between steps: each checked and written in
@@ -487,31 +531,43 @@ impl<M: Model> Instance<M> {
         let mut written: [MaybeUninit<(usize, C::Stored)>; IN_PLACE] = [const { MaybeUninit::uninit() }; IN_PLACE];
         let mut n = 0;
         let exchange_before = self.sim.exchange;
-        let (mut feeds_through, mut refusal, mut general) = (false, None, false);
+        let (mut feeds_through, mut general) = (false, false);
+        // A refused value (its scalar and the value), or a reference or count `usable` refused.
+        let (mut refused, mut unusable) = (None, false);
+        let (references, initialised) = (self.references, self.initialised());
+        // The loop touches its locals only: the messages are made after it, if at all.
+        let (stored, exchange) = (C::slots_mut(&mut self.sim.store), &mut self.sim.exchange);
         let mut at = 0;
         'references: for &vr in vrs {
-            let t = self.target(vr);
+            let Some(t) = usable(references, vr, C::KIND, at, values.len()) else {
+                unusable = true;
+                break;
+            };
             if t.causality != Causality::Input {
                 general = true;
                 break;
             }
             for k in 0..t.count as usize {
                 let value = C::from_host(values[at + k]);
-                if let Err(e) = self.check_settable(&t, k, C::number(value)) {
-                    refusal = Some(e);
+                if !settable(t, C::number(value), initialised) {
+                    refused = Some((t.first as usize + k, C::number(value)));
                     break 'references;
                 }
                 let slot = t.slot as usize + k;
-                let sim = &mut self.sim;
-                let old = C::slots(&sim.store)[slot];
-                sim.exchange.record_input(C::number(old) != C::number(value));
-                C::slots_mut(&mut sim.store)[slot] = value;
+                let old = stored[slot];
+                exchange.record_input(C::number(old) != C::number(value));
+                stored[slot] = value;
                 written[n].write((slot, old));
                 n += 1;
             }
             at += t.count as usize;
             feeds_through |= t.feeds_through;
         }
+        let refusal = match refused {
+            Some((k, value)) => Some(self.not_settable(k, value)),
+            None if unusable || (at != values.len() && !general) => Some(UNREACHED),
+            None => None,
+        };
         // SAFETY: entries 0..n were written above.
         let written = unsafe { std::slice::from_raw_parts(written.as_ptr() as *const (usize, C::Stored), n) };
         let undo = |sim: &mut Simulation<M>| {
@@ -554,10 +610,10 @@ impl<M: Model> Instance<M> {
         let (mut retune, mut feeds_through) = (false, false);
         let mut at = 0;
         for &vr in vrs {
-            let t = self.target(vr);
+            let t = usable(self.references, vr, C::KIND, at, values.len()).ok_or(UNREACHED)?;
             for k in 0..t.count as usize {
                 let value = C::from_host(values[at + k]);
-                self.check_settable(&t, k, C::number(value))?;
+                self.check_settable(t, k, C::number(value))?;
                 let slot = t.slot as usize + k;
                 if t.causality == Causality::Input {
                     exchange.record_input(C::number(C::slots(&tentative)[slot]) != C::number(value));
@@ -567,6 +623,9 @@ impl<M: Model> Instance<M> {
             at += t.count as usize;
             retune |= t.causality == Causality::Parameter;
             feeds_through |= t.feeds_through;
+        }
+        if at != values.len() {
+            return Err(UNREACHED);
         }
         // Inputs cannot make a parameter set invalid; only parameter changes need the model's check.
         if retune && self.sim.state == State::Instantiated {

@@ -62,6 +62,14 @@ pub struct ValuesMut<'a> {
 }
 
 impl<'a> Values<'a> {
+    /// The first `counts` slots of each kind (Real, Integer, Boolean): a model's own, of its
+    /// declaration's sizes, so that the compiler knows their lengths and indexes them at the
+    /// model's constant slots without a bounds check each.
+    #[inline]
+    pub fn sized(self, [r, i, b]: [usize; 3]) -> Values<'a> {
+        Values { real: &self.real[..r], integer: &self.integer[..i], boolean: &self.boolean[..b] }
+    }
+
     /// The first `counts` slots of each kind (Real, Integer, Boolean), and the rest.
     pub fn split_at(self, [r, i, b]: [usize; 3]) -> (Values<'a>, Values<'a>) {
         let ((r0, r1), (i0, i1), (b0, b1)) =
@@ -71,6 +79,12 @@ impl<'a> Values<'a> {
 }
 
 impl<'a> ValuesMut<'a> {
+    /// As [`Values::sized`].
+    #[inline]
+    pub fn sized(self, [r, i, b]: [usize; 3]) -> ValuesMut<'a> {
+        ValuesMut { real: &mut self.real[..r], integer: &mut self.integer[..i], boolean: &mut self.boolean[..b] }
+    }
+
     /// The same values, to read.
     pub fn as_values(&self) -> Values<'_> {
         Values { real: self.real, integer: self.integer, boolean: self.boolean }

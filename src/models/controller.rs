@@ -246,7 +246,10 @@ fn configure<const N: usize, K: NominalArm<N>>(
 
 impl<const N: usize, K: NominalArm<N>> SampledController<N, K> {
     /// Where this variant's variables sit in its values.
-    const SLOTS: Slots<N> = Slots::of(&Declaration { entries: CONTROLLER, variant: K::VARIANT, joints: N });
+    const DECLARATION: Declaration = Declaration { entries: CONTROLLER, variant: K::VARIANT, joints: N };
+    const SLOTS: Slots<N> = Slots::of(&Self::DECLARATION);
+    /// How many slots of each kind its values have.
+    const COUNTS: [usize; 3] = Self::DECLARATION.counts();
 
     /// The ticks one call takes at most: MAX_TICKS_PER_CALL, fewer for a costly arm.
     pub(crate) const MOST_TICKS: u64 = super::plant::within_budget(K::TICK_NS, MAX_TICKS_PER_CALL);
@@ -405,6 +408,7 @@ impl<const N: usize, K: NominalArm<N>> Model for SampledController<N, K> {
     }
 
     fn update_outputs(&self, values: ValuesMut, time: f64, exchange: &Exchange) {
+        let values = values.sized(Self::COUNTS);
         let q = read(values.real, &Self::SLOTS.q);
         let config = &self.config;
         let d = &self.dynamic;
@@ -453,7 +457,7 @@ impl<const N: usize, K: NominalArm<N>> Model for SampledController<N, K> {
         h: f64,
         exchange: &Exchange,
     ) -> Result<Option<StepWarning>, StepRefusal> {
-        let values = values.as_values();
+        let values = values.as_values().sized(Self::COUNTS);
         let clock = self.dynamic.clock;
         let period = self.config.sample_period;
         let ticks = ticks_within_cap(&clock, time, h, Self::MOST_TICKS)?;

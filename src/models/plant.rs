@@ -210,7 +210,10 @@ fn paper_uncertainty(values: Values) -> Result<PaperUncertainty, String> {
 
 impl<const N: usize, K: TrueArm<N>> SimulatedArm<N, K> {
     /// Where this variant's variables sit in its values.
-    const SLOTS: Slots<N> = Slots::of(&Declaration { entries: PLANT, variant: K::VARIANT, joints: N });
+    const DECLARATION: Declaration = Declaration { entries: PLANT, variant: K::VARIANT, joints: N };
+    const SLOTS: Slots<N> = Slots::of(&Self::DECLARATION);
+    /// How many slots of each kind its values have.
+    const COUNTS: [usize; 3] = Self::DECLARATION.counts();
 
     /// The substeps one call takes at most: MAX_SUBSTEPS_PER_CALL, fewer for a costly arm.
     pub(crate) const MOST_SUBSTEPS: u64 = within_budget(K::SUBSTEP_NS, MAX_SUBSTEPS_PER_CALL as u64);
@@ -237,7 +240,7 @@ impl<const N: usize, K: TrueArm<N>> SimulatedArm<N, K> {
                 Num(h), Num(longest), Num(MAX_SUBSTEP), WORK_PER_CALL_NS.min(substeps as f64 * K::SUBSTEP_NS) * 1e-9, Num(longest)
             )));
         }
-        let command = read(values.real, &Self::SLOTS.tau);
+        let command = read(values.sized(Self::COUNTS).real, &Self::SLOTS.tau);
         let tau = self.instruments.torque_limit.as_ref().map_or(command, |limit| clip(&command, limit));
         match self.plant.advance(time, h, &self.state, &tau) {
             Ok(next) => {
@@ -283,6 +286,7 @@ impl<const N: usize, K: TrueArm<N>> Model for SimulatedArm<N, K> {
     }
 
     fn update_outputs(&self, values: ValuesMut, time: f64, _: &Exchange) {
+        let values = values.sized(Self::COUNTS);
         let x = &self.state;
         // M(q) is positive definite for every checked parameter set, so ζ always exists.
         let zeta = self.plant.lumped_input(time, x).unwrap_or_else(Vector::<N>::zeros);
