@@ -274,6 +274,9 @@ pub struct Chain<const N: usize> {
     geometry: [JointGeometry; N],
     /// The links' inertias in their turned frames.
     bodies: [BodyInertia; N],
+    /// Rotor inertia reflected through each joint's drive (MuJoCo's armature), added to M(q)'s
+    /// diagonal; zero unless set with [`Chain::with_armature`].
+    armature: [f64; N],
 }
 
 impl<const N: usize> Chain<N> {
@@ -292,7 +295,17 @@ impl<const N: usize> Chain<N> {
             }
         });
         let bodies = std::array::from_fn(|i| BodyInertia::of(&joints[i].link, &frames[i]));
-        Chain { joints, gravity, geometry, bodies }
+        Chain { joints, gravity, geometry, bodies, armature: [0.0; N] }
+    }
+
+    /// This chain with rotor inertias `armature` (kg·m² or kg per joint): M(q) + diag(armature).
+    pub fn with_armature(mut self, armature: [f64; N]) -> Self {
+        self.armature = armature;
+        self
+    }
+
+    pub fn armature(&self) -> &[f64; N] {
+        &self.armature
     }
 
     /// The transforms from each parent link's frame to its child's, at q.
@@ -340,7 +353,7 @@ impl<const N: usize> Chain<N> {
         let mut m = Matrix::<N>::zeros();
         for i in 0..N {
             let mut f = composite[i].times_subspace(self.geometry[i].kind);
-            m[(i, i)] = f.along_joint(self.geometry[i].kind);
+            m[(i, i)] = f.along_joint(self.geometry[i].kind) + self.armature[i];
             let mut j = i;
             while j > 0 {
                 f = x[j].force_to_parent(&f);
@@ -664,6 +677,27 @@ mod tests {
                 "bias at {q:?}, {qd:?}"
             );
             assert!((chain.gravity(&q) - arm.gravity(&q)).abs().max() <= 1e-12 * (1.0 + arm.gravity(&q).abs().max()));
+        }
+    }
+
+    #[test]
+    fn armature_adds_to_the_diagonal_of_m_and_nothing_else() {
+        let chain = random_chain::<7>(11);
+        let armature = [0.5, 0.0, 1e-3, 2.0, 0.0, 0.25, 7.0];
+        let driven = chain.with_armature(armature);
+        assert_eq!(chain.armature(), &[0.0; 7]);
+        for k in 0..20 {
+            let s = k as f64;
+            let q = Vector::<7>::from_fn(|i, _| (0.3 * s + i as f64).sin() * 2.0);
+            let qd = Vector::<7>::from_fn(|i, _| (0.9 * s - i as f64).cos());
+            let expected = chain.inertia(&q) + Matrix::<7>::from_diagonal(&Vector::<7>::from_row_slice(&armature));
+            assert_eq!(driven.inertia(&q), expected);
+            assert_eq!(driven.bias(&q, &qd), chain.bias(&q, &qd));
+            // Forward dynamics sees the added inertia: τ = (M + A) q̈ + bias.
+            let qdd = Vector::<7>::from_fn(|i, _| (1.7 * s + i as f64).sin());
+            let tau = expected * qdd + chain.bias(&q, &qd);
+            let back = driven.forward_dynamics(&q, &qd, &tau).unwrap();
+            assert!((back - qdd).abs().max() <= 1e-9, "{back} vs {qdd}");
         }
     }
 
