@@ -20,6 +20,7 @@ fn main() {
         println!("cargo:rustc-cdylib-link-arg=-Wl,--version-script={}", exports.display());
     }
     embedded_library();
+    mujoco_shim();
 }
 
 /// Names the FMU library the packager embeds (`FTC_FMU_EMBEDDED_LIBRARY`, for its include_bytes!).
@@ -46,4 +47,54 @@ fn embedded_library() {
         std::fs::write(&library, b"").expect("the stand-in for the FMU library is writable");
     }
     println!("cargo:rustc-env=FTC_FMU_EMBEDDED_LIBRARY={}", library.display());
+}
+
+/// MuJoCo support (src/mujoco): compiles src/mujoco/shim.c against the headers of the pinned
+/// mujoco-core wheel and sets `cfg(ftc_mujoco)`; the shim loads libmujoco at run time, so the FMU
+/// library never links it. The headers are the wheel's folder `mujoco/` (with `include/mujoco/`
+/// and `libmujoco.so.*`): `FTC_MUJOCO_DIR`, else the checkout's `.venv` from scripts/setup.sh.
+/// Without them the build succeeds without MuJoCo support, which then says how to get it.
+/// `FTC_MUJOCO_BUILD_DIR` tells the engine where the wheel was, as its default library.
+fn mujoco_shim() {
+    println!("cargo::rustc-check-cfg=cfg(ftc_mujoco)");
+    println!("cargo:rerun-if-env-changed=FTC_MUJOCO_DIR");
+    for file in ["src/mujoco/shim.c", "src/mujoco/shim.h", "requirements.txt"] {
+        println!("cargo:rerun-if-changed={file}");
+    }
+    let manifest = std::path::PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").expect("cargo sets it"));
+    // scripts/setup.sh rewrites this stamp whenever it reinstalls the venv.
+    let stamp = manifest.join(".venv/.requirements.sha");
+    if stamp.exists() {
+        println!("cargo:rerun-if-changed={}", stamp.display());
+    }
+    let Some(wheel) = mujoco_wheel(&manifest) else { return };
+    let header = wheel.join("include/mujoco/mujoco.h");
+    println!("cargo:rerun-if-changed={}", header.display());
+    cc::Build::new()
+        .file("src/mujoco/shim.c")
+        .include(wheel.join("include"))
+        .include("src/mujoco")
+        .std("c11")
+        .warnings(true)
+        .compile("ftc_mujoco_shim");
+    println!("cargo:rustc-cfg=ftc_mujoco");
+    println!("cargo:rustc-env=FTC_MUJOCO_BUILD_DIR={}", wheel.display());
+}
+
+/// The wheel's `mujoco/` folder, if its headers are there.
+fn mujoco_wheel(manifest: &Path) -> Option<std::path::PathBuf> {
+    let has_headers = |dir: &Path| dir.join("include/mujoco/mujoco.h").is_file();
+    if let Some(dir) = std::env::var_os("FTC_MUJOCO_DIR") {
+        let dir = std::path::PathBuf::from(dir);
+        return has_headers(&dir).then_some(dir);
+    }
+    let lib = manifest.join(".venv/lib");
+    let mut found: Vec<_> = std::fs::read_dir(&lib)
+        .ok()?
+        .filter_map(|e| e.ok())
+        .map(|e| e.path().join("site-packages/mujoco"))
+        .filter(|dir| has_headers(dir))
+        .collect();
+    found.sort();
+    found.pop()
 }

@@ -37,11 +37,12 @@ fi
 # Redone when requirements.txt or pyproject.toml change. The editable install builds with the
 # pinned setuptools already in the venv (--no-build-isolation), so it needs nothing beyond PyPI.
 stamp=.venv/.requirements.sha
-want=$(cat requirements.txt pyproject.toml | sha256sum | cut -d' ' -f1)
+want=$(cat requirements.txt requirements-mjcf.txt pyproject.toml | sha256sum | cut -d' ' -f1)
 if [ ! -x .venv/bin/python ] || [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
   echo "setup: creating the Python venv in .venv"
   python3 -m venv .venv
   .venv/bin/python -m pip install -q --disable-pip-version-check -r requirements.txt
+  .venv/bin/python -m pip install -q --disable-pip-version-check --no-deps -r requirements-mjcf.txt
   .venv/bin/python -m pip install -q --disable-pip-version-check --no-build-isolation --no-deps -e .
   # ecos loads only with PyPI tbb's libtbb.so.12 preloaded (ftc.ecos.load): fail here, not in a test.
   .venv/bin/python -c "from ftc import ecos; ecos.load()" ||

@@ -19,5 +19,6 @@ pub mod fmi2;
 pub mod fmi3;
 pub mod fmu;
 pub mod models;
+pub mod mujoco;
 pub mod resources;
 pub mod urdf;

@@ -245,6 +245,7 @@ pub fn assemble(file: &str, tree: &Tree, name: String, base: usize, tip: usize) 
             limits,
             damping,
             friction,
+            armature: 0.0,
         });
         pending = Pose::IDENTITY;
     }

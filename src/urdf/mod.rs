@@ -19,9 +19,10 @@ use nalgebra::Vector3;
 use std::fmt;
 
 pub use chain::ROOT_GRAVITY;
-pub use mass::combine;
-pub use names::{not_xml, shown};
+pub use mass::{combine, moved, MASSLESS};
+pub use names::{listed, not_xml, shown};
 pub use pose::Pose;
+pub use singular::{configurations, SINGULAR};
 
 /// The longest chain read: 8-joint arms on a torso joint exist (TIAGo), and a 12th joint leaves
 /// room for a mobile base's.
@@ -57,6 +58,8 @@ pub struct RobotJoint {
     /// `<dynamics damping friction>`, 0 where absent.
     pub damping: f64,
     pub friction: f64,
+    /// Rotor inertia reflected through the joint's drive (MuJoCo's armature; a URDF has none).
+    pub armature: f64,
 }
 
 /// The chain of a URDF from a base link to a tip.
@@ -88,7 +91,8 @@ impl Robot {
     /// URDF's is [`Robot::gravity`]); `None` if the chain has another number of joints.
     pub fn chain<const N: usize>(&self, gravity: Vector3<f64>) -> Option<Chain<N>> {
         let joints: [ChainJoint; N] = self.joints.iter().map(|j| j.joint).collect::<Vec<_>>().try_into().ok()?;
-        Some(Chain::new(joints, gravity))
+        let armature: [f64; N] = self.joints.iter().map(|j| j.armature).collect::<Vec<_>>().try_into().ok()?;
+        Some(Chain::new(joints, gravity).with_armature(armature))
     }
 
     /// How fast the URDF's viscous damping acts on this chain: the largest eigenvalue of
