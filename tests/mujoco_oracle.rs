@@ -157,3 +157,47 @@ fn our_chain_dynamics_equal_mujocos_on_urdf_and_mjcf_arms() {
     }
     eprintln!("{checked} arms checked against MuJoCo {}", library.version());
 }
+
+/// A URDF read by our reader and by MuJoCo's compiler gives the same chain: the controller of a
+/// URDF and a MuJoCo plant of it are the same robot.
+fn same_chain_from_both_readers<const N: usize>(library: &Arc<Library>, file: &Path, tip: Option<&str>) -> f64 {
+    let text = std::fs::read_to_string(file).unwrap();
+    let ends = Ends { base: None, tip };
+    let ours = ftc_fmu::urdf::parse(&file.display().to_string(), &text, ends).unwrap();
+    let theirs = mujoco::load_chain(library, file, ends, true).unwrap().chain.robot;
+    let names = |r: &ftc_fmu::urdf::Robot| r.joints.iter().map(|j| j.name.clone()).collect::<Vec<_>>();
+    assert_eq!(names(&ours), names(&theirs));
+    for (a, b) in ours.joints.iter().zip(&theirs.joints) {
+        assert_eq!(
+            (a.limits.is_some(), a.effort, a.damping, a.friction),
+            (b.limits.is_some(), b.effort, b.damping, b.friction),
+            "{}",
+            a.name
+        );
+    }
+    let (a, b): (Chain<N>, Chain<N>) = (ours.chain(ours.gravity).unwrap(), theirs.chain(theirs.gravity).unwrap());
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+    let mut worst = 0.0_f64;
+    for _ in 0..STATES {
+        let q = Vector::<N>::from_fn(|_, _| rng.random_range(-3.0..3.0));
+        let qdot = Vector::<N>::from_fn(|_, _| rng.random_range(-2.0..2.0));
+        let ((ma, ba), (mb, bb)) = (a.inertia_and_bias(&q, &qdot), b.inertia_and_bias(&q, &qdot));
+        worst = worst.max(relative(ma.as_slice(), mb.as_slice())).max(relative(ba.as_slice(), bb.as_slice()));
+    }
+    worst
+}
+
+#[test]
+fn our_urdf_reader_and_mujocos_urdf_compiler_give_the_same_chain() {
+    let Some(library) = mujoco_support::library() else { return };
+    if let Some(ur5) = mujoco_support::example_robot_data("ur_description/urdf/ur5_robot.urdf") {
+        let worst = same_chain_from_both_readers::<6>(&library, &ur5, None);
+        eprintln!("UR5: M and bias of the two readings within {worst:.1e}");
+        assert!(worst <= TOLERANCE, "{worst:e}");
+    }
+    if let Some(panda) = mujoco_support::example_robot_data("panda_description/urdf/panda.urdf") {
+        let worst = same_chain_from_both_readers::<7>(&library, &panda, Some("panda_link8"));
+        eprintln!("Panda: M and bias of the two readings within {worst:.1e}");
+        assert!(worst <= TOLERANCE, "{worst:e}");
+    }
+}
