@@ -99,6 +99,62 @@ fn the_library_loads_once_per_file_and_what_is_not_mujoco_is_refused() {
     assert!(e.contains("cannot load MuJoCo from") && e.contains("missing.so"), "{e}");
 }
 
+/// Every entry point the shim resolves (shim.c, FTC_ENTRY_POINTS).
+const ENTRY_POINTS: [&str; 27] = [
+    "mj_version",
+    "mj_versionString",
+    "mju_setLogHandler",
+    "mj_parseXML",
+    "mj_compile",
+    "mjs_getError",
+    "mj_deleteSpec",
+    "mjs_delete",
+    "mjs_firstElement",
+    "mjs_nextElement",
+    "mjs_findElement",
+    "mjs_asGeom",
+    "mjs_asActuator",
+    "mjs_asEquality",
+    "mjs_getString",
+    "mj_loadModel",
+    "mj_saveModel",
+    "mj_deleteModel",
+    "mj_makeData",
+    "mj_deleteData",
+    "mj_resetData",
+    "mj_step",
+    "mj_forward",
+    "mj_stateSize",
+    "mj_getState",
+    "mj_setState",
+    "mj_fullM",
+];
+
+#[test]
+fn a_library_of_another_mujoco_version_is_refused_with_both_versions() {
+    let Some(_) = mujoco_support::library() else { return };
+    // A stand-in with every entry point, saying it is MuJoCo 3.1.4, built with the C compiler
+    // the build used (skipped where there is none).
+    let dir = mujoco_support::scratch("other-version");
+    let mut source = String::from("int mj_version(void) { return 3001004; }\n");
+    for name in ENTRY_POINTS.iter().skip(1) {
+        source += &format!("void* {name}(void) {{ return 0; }}\n");
+    }
+    std::fs::write(dir.join("fake.c"), source).unwrap();
+    let library = dir.join("libmujoco.so.3.1.4");
+    let built = std::process::Command::new("cc")
+        .args(["-shared", "-fPIC", "-o"])
+        .arg(&library)
+        .arg(dir.join("fake.c"))
+        .status();
+    if !built.map(|s| s.success()).unwrap_or(false) {
+        eprintln!("SKIPPED: no C compiler to build a stand-in library");
+        return;
+    }
+    let e = Library::load(&library).unwrap_err().to_string();
+    assert!(e.contains("is MuJoCo 3.1.4, but this build was made for MuJoCo 4.2.0"), "{e}");
+}
+
 #[test]
 fn steps_under_a_held_torque_and_restores_a_saved_state_bit_for_bit() {
     let Some(library) = mujoco_support::library() else { return };

@@ -188,6 +188,29 @@ fn same_chain_from_both_readers<const N: usize>(library: &Arc<Library>, file: &P
 }
 
 #[test]
+fn effort_limits_and_armature_come_from_the_mjcf() {
+    let Some(library) = mujoco_support::library() else { return };
+    let read = |relative: &str| {
+        let file = mujoco_support::wheel_file(relative)?;
+        Some(mujoco::load_chain(&library, &file, Ends::default(), false).unwrap().chain.robot)
+    };
+    // robosuite's motors: ctrlrange ±80 (joints 1–5) and ±12 (6, 7) at gear 1.
+    if let Some(panda) = read("robosuite/models/assets/robots/panda/robot.xml") {
+        let efforts: Vec<_> = panda.joints.iter().map(|j| j.effort).collect();
+        assert_eq!(efforts, [80.0, 80.0, 80.0, 80.0, 80.0, 12.0, 12.0].map(Some));
+        assert!(panda.joints.iter().all(|j| j.damping > 0.0 && j.armature == 0.0));
+    }
+    // dm_control's Jaco: armature 4 on the large joints, 2 on the small ones, and frictionloss.
+    if let Some(jaco) = read("dm_control/third_party/kinova/jaco_arm.xml") {
+        let armature: Vec<_> = jaco.joints.iter().map(|j| j.armature).collect();
+        assert_eq!(armature, [4.0, 4.0, 4.0, 2.0, 2.0, 2.0]);
+        let friction: Vec<_> = jaco.joints.iter().map(|j| j.friction).collect();
+        assert_eq!(friction, [2.0, 2.0, 2.0, 1.0, 1.0, 1.0]);
+        assert!(jaco.notes.iter().any(|n| n.contains("frictionloss")), "{:?}", jaco.notes);
+    }
+}
+
+#[test]
 fn our_urdf_reader_and_mujocos_urdf_compiler_give_the_same_chain() {
     let Some(library) = mujoco_support::library() else { return };
     if let Some(ur5) = mujoco_support::example_robot_data("ur_description/urdf/ur5_robot.urdf") {

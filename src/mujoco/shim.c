@@ -83,8 +83,6 @@ static _Thread_local jmp_buf* guard = NULL;
 static _Thread_local char error_text[FTC_MESSAGE_SIZE];
 static _Thread_local char warning_text[FTC_MESSAGE_SIZE];
 static _Thread_local int warnings = 0;
-// Errors raised where no guarded call of ours was running (none of ours does that).
-static _Thread_local int unguarded_errors = 0;
 
 static void append(char* buffer, const char* text) {
   size_t used = strlen(buffer);
@@ -96,8 +94,9 @@ static void append(char* buffer, const char* text) {
 static void log_handler(const mjLogMessage* message) {
   if (message->level == mjLOG_ERROR) {
     snprintf(error_text, sizeof error_text, "%s", message->subject);
+    // Every call of ours into MuJoCo is guarded; an error outside one (none can come from our
+    // calls) has nowhere to go but back to MuJoCo, which is still better than its exit().
     if (guard) longjmp(*guard, 1);
-    unguarded_errors++;
   } else if (message->level == mjLOG_WARNING) {
     warnings++;
     append(warning_text, message->subject);
@@ -498,5 +497,3 @@ int ftc_mujoco_full_inertia(const FtcMujoco* lib, const mjModel* m, const mjData
   GUARDED(message, lib->mj_fullM(m, d, dst));
   return FTC_OK;
 }
-
-int ftc_mujoco_unguarded_errors(void) { return unguarded_errors; }

@@ -5,6 +5,7 @@
 #![allow(dead_code)]
 
 use ftc_fmu::mujoco::{Library, MujocoError};
+use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -18,7 +19,7 @@ pub fn library() -> Option<Arc<Library>> {
     match Library::find() {
         Ok(library) => Some(library),
         Err(e) if !cfg!(feature = "slow-tests") => {
-            eprintln!("SKIPPED: no MuJoCo here ({e})");
+            skipped(&format!("no MuJoCo here ({e})"));
             None
         }
         Err(e) => panic!("the full tier needs MuJoCo: {e}"),
@@ -35,8 +36,14 @@ pub fn wheel_file(relative: &str) -> Option<PathBuf> {
     if cfg!(feature = "slow-tests") {
         panic!("the full tier needs it: {why}");
     }
-    eprintln!("SKIPPED: {why}");
+    skipped(&why);
     None
+}
+
+/// Says so on the terminal: straight to stderr, which the test harness does not capture (it
+/// captures eprintln!), so that a skip shows in a passing run.
+fn skipped(why: &str) {
+    let _ = writeln!(std::io::stderr(), "SKIPPED: {why}");
 }
 
 pub fn example_robot_data(relative: &str) -> Option<PathBuf> {
