@@ -34,7 +34,7 @@ elif ! rustup target list --installed 2>/dev/null | grep -x "$win64_target" >/de
     echo "setup: could not add the Rust target $win64_target: the packager skips win64" >&2
 fi
 
-# Redone when requirements.txt or pyproject.toml change. The editable install builds with the
+# Redone when requirements.txt, requirements-mjcf.txt or pyproject.toml change. The editable install builds with the
 # pinned setuptools already in the venv (--no-build-isolation), so it needs nothing beyond PyPI.
 stamp=.venv/.requirements.sha
 want=$(cat requirements.txt requirements-mjcf.txt pyproject.toml | sha256sum | cut -d' ' -f1)

@@ -356,8 +356,7 @@ impl Engine {
             return Err(MujocoError::Invalid(format!("the state's value {i} is {}, not finite", state.0[i])));
         }
         self.save_into_before()?;
-        self.set_raw_state(&state.0)?;
-        let result = self.forward();
+        let result = self.set_raw_state(&state.0).and_then(|()| self.forward());
         if result.is_err() {
             self.go_back();
         }
