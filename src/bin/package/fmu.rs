@@ -8,7 +8,6 @@ use ftc_fmu::fmu::xml::{self, fmi3::Flavour};
 use ftc_fmu::models::registry::FmiVersion;
 use std::borrow::Cow;
 use std::io::Write;
-use std::path::{Path, PathBuf};
 use zip::write::SimpleFileOptions;
 
 /// One platform's build of the FMU library: the FMI 2.0 platform folder, the file extension, and
@@ -44,11 +43,11 @@ impl Edition {
 
     /// Where its archives go under the packager's output folder (target/ by default): fmu/,
     /// fmu3/, fmu3/scalars/.
-    pub fn folder(self, out: &Path) -> PathBuf {
+    pub fn folder(self) -> &'static str {
         match self {
-            Edition::Fmi2 => out.join("fmu"),
-            Edition::Fmi3(Flavour::Arrays) => out.join("fmu3"),
-            Edition::Fmi3(Flavour::Scalars) => out.join("fmu3").join("scalars"),
+            Edition::Fmi2 => "fmu",
+            Edition::Fmi3(Flavour::Arrays) => "fmu3",
+            Edition::Fmi3(Flavour::Scalars) => "fmu3/scalars",
         }
     }
 
@@ -67,17 +66,27 @@ fn platform_folder(version: FmiVersion, fmi2_platform: &str) -> Result<&'static 
     }
 }
 
-/// Writes `<out_dir>/<modelIdentifier>.fmu` and returns its path.
-pub fn write(
+/// An FMU a run writes: its folder under the output folder (see [`Edition::folder`]), its file
+/// name and the archive.
+pub struct Archive {
+    pub folder: String,
+    pub name: String,
+    pub bytes: Vec<u8>,
+}
+
+/// The file name of the model's archive: `<modelIdentifier>.fmu`.
+pub fn file_name(d: &ModelDescription) -> String {
+    format!("{}.fmu", d.model_identifier)
+}
+
+/// The model's archive, for the packager to write (output.rs) as [`file_name`].
+pub fn archive(
     edition: Edition,
     d: &ModelDescription,
     page: &Page,
     binaries: &[Binary],
-    out_dir: &Path,
     resources: &[(String, Vec<u8>)],
-) -> Result<PathBuf, Box<dyn std::error::Error>> {
-    std::fs::create_dir_all(out_dir)?;
-    let path = out_dir.join(format!("{}.fmu", d.model_identifier));
+) -> Result<Vec<u8>, Box<dyn std::error::Error>> {
     let xml = match edition {
         Edition::Fmi2 => xml::fmi2::model_description(d),
         Edition::Fmi3(flavour) => xml::fmi3::model_description(d, flavour),
@@ -87,7 +96,7 @@ pub fn write(
         folders.push((platform_folder(edition.version(), b.platform)?, b));
     }
     let platforms: Vec<&str> = folders.iter().map(|(folder, _)| *folder).collect();
-    let mut zip = zip::ZipWriter::new(std::fs::File::create(&path)?);
+    let mut zip = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
     // A fixed timestamp keeps the archive reproducible.
     let options = SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
@@ -111,6 +120,5 @@ pub fn write(
         zip.start_file(format!("resources/{name}"), options)?;
         zip.write_all(bytes)?;
     }
-    zip.finish()?;
-    Ok(path)
+    Ok(zip.finish()?.into_inner())
 }

@@ -24,15 +24,21 @@
 mod documentation;
 mod fmu;
 mod library;
+mod output;
 mod robot;
 mod ssp;
 
 use documentation::Page;
-use fmu::{Binary, Edition};
-use ftc_fmu::models::registry::MODELS;
+use fmu::{Archive, Binary, Edition};
+use ftc_fmu::models::registry::{ModelEntry, MODELS};
 use ftc_fmu::models::robot::RobotSpec;
 use ftc_fmu::urdf::Ends;
+use output::Out;
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
+
+/// Where the SSPs go under the output folder.
+const SSP_FOLDER: &str = "ssp";
 
 const WIN64_TARGET: &str = "x86_64-pc-windows-gnu";
 const MINGW_GCC: &str = "x86_64-w64-mingw32-gcc";
@@ -155,6 +161,11 @@ fn arguments(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<Argum
             // FMU names are text.
             "--urdf" | "--out" => {
                 let path = PathBuf::from(value(flag)?);
+                // An empty path would be the current folder without saying so.
+                if path.as_os_str().is_empty() {
+                    let what = if flag == "--out" { "folder (--out . is the current one)" } else { "file" };
+                    return Err(Usage(format!("{flag} \"\" names no {what}")));
+                }
                 let slot = if flag == "--urdf" { &mut parsed.urdf } else { &mut parsed.out };
                 if slot.replace(path).is_some() {
                     return Err(Usage(format!("{flag} is given twice")));
@@ -246,6 +257,32 @@ fn libraries() -> Result<(Vec<Binary>, Vec<String>), Box<dyn std::error::Error>>
     Ok((binaries, platforms))
 }
 
+/// Every entry of MODELS in each of its editions, with the folder under the output folder its
+/// archive goes to (PassThrough's fmu/bench/).
+fn paper_editions() -> impl Iterator<Item = (&'static ModelEntry, Edition, String)> {
+    MODELS.iter().copied().flat_map(|entry| {
+        entry.versions.iter().flat_map(|&version| Edition::of(version)).map(move |&edition| {
+            let folder = match entry.folder {
+                "" => edition.folder().to_string(),
+                folder => format!("{}/{folder}", edition.folder()),
+            };
+            (entry, edition, folder)
+        })
+    })
+}
+
+/// The paper's FMUs, in the order of [`paper_editions`].
+fn paper_fmus(binaries: &[Binary], platforms: &[String]) -> Result<Vec<Archive>, Box<dyn std::error::Error>> {
+    let mut fmus = Vec::new();
+    for (entry, edition, folder) in paper_editions() {
+        let d = (entry.description)();
+        let page = Page { overview: entry.overview, sections: String::new(), platforms };
+        let bytes = fmu::archive(edition, d, &page, binaries, &(entry.resources)())?;
+        fmus.push(Archive { folder, name: fmu::file_name(d), bytes });
+    }
+    Ok(fmus)
+}
+
 fn run(args: Arguments) -> Result<(), Box<dyn std::error::Error>> {
     // A robot's URDF is checked before anything is built: a refused file writes no FMU.
     let spec = match &args.urdf {
@@ -260,57 +297,74 @@ fn run(args: Arguments) -> Result<(), Box<dyn std::error::Error>> {
         print!("{}", robot::describe(spec));
         return Ok(());
     }
-    let out = match args.out {
+    let out = Out::new(match args.out {
         Some(dir) => dir,
         None if library::inside_checkout() => Path::new(library::CHECKOUT).join("target"),
         None => std::env::current_dir()?,
-    };
-    let fmu2_dir = Edition::Fmi2.folder(&out);
-    // And so is what it would overwrite: an FMU of another URDF under the same name stops the run
-    // before the libraries are built.
+    })?;
     let robot = match (spec, &args.urdf) {
-        (Some(spec), Some(urdf)) => {
-            let source = robot::Source::of(urdf)?;
-            robot::refuse_overwriting(&spec, &source, &out)?;
-            Some((spec, source))
-        }
+        (Some(spec), Some(urdf)) => Some((robot::Source::of(urdf)?, spec)),
         _ => None,
     };
+    let system = robot.as_ref().map_or_else(ssp::Loop::paper, |(_, spec)| robot::system(spec));
+    // So is what the run would write over: nothing but regular files at its names, and no
+    // FMU of another robot under the same name, before the libraries are built.
+    let mut names: Vec<(String, String)> = match &robot {
+        Some((_, spec)) => robot::targets(spec).into_iter().map(|(folder, name)| (folder.to_string(), name)).collect(),
+        None => paper_editions().map(|(entry, _, folder)| (folder, fmu::file_name((entry.description)()))).collect(),
+    };
+    names.extend(ssp::names(&system)?.into_iter().map(|name| (SSP_FOLDER.to_string(), name)));
+    names.push((SSP_FOLDER.to_string(), output::record_name(&system.name)));
+    for (folder, name) in &names {
+        out.folder(folder)?.check(name)?;
+    }
+    if let Some((source, spec)) = &robot {
+        robot::refuse_overwriting(spec, source, &out)?;
+    }
+    // Every folder, made and tried now: one the packager may not write into fails the run here.
+    let mut folders = BTreeMap::new();
+    for (folder, _) in &names {
+        if !folders.contains_key(folder) {
+            folders.insert(folder.clone(), out.make(folder)?);
+        }
+    }
     let (binaries, platforms) = libraries()?;
-    if let Some((spec, source)) = robot {
-        for path in robot::write(&spec, &source, &binaries, &platforms, &out)? {
-            println!("wrote {}", path.display());
+    let fmus = match &robot {
+        Some((source, spec)) => {
+            print!("{}", robot::describe(spec));
+            robot::fmus(spec, source, &binaries, &platforms)?
         }
-        let (system, ssp_dir) = (robot::system(&spec), out.join("ssp"));
-        match ssp::write(&system, &fmu2_dir, &ssp_dir) {
-            Ok(path) => println!("wrote {}", path.display()),
-            Err(e) => {
-                let path = ssp_dir.join(format!("{}.ssp", system.name));
-                return Err(format!("could not write the SSP {}: {e}", path.display()).into());
-            }
-        }
-        println!("platforms: {}", platforms.join("; "));
-        return Ok(());
+        None => paper_fmus(&binaries, &platforms)?,
+    };
+    // The loop's archives carry the FMI 2.0 controller and plant of this run.
+    let fmi2 = |d: &ftc_fmu::fmu::description::ModelDescription| {
+        let name = fmu::file_name(d);
+        let found = fmus.iter().find(|fmu| fmu.folder == Edition::Fmi2.folder() && fmu.name == name);
+        found.map(|fmu| fmu.bytes.as_slice()).ok_or_else(|| format!("this run writes no FMI 2.0 {name}"))
+    };
+    let ssp_folder = &folders[SSP_FOLDER];
+    let archives = ssp::archives(&system, fmi2(system.controller)?, fmi2(system.plant)?).map_err(|e| {
+        format!("could not write the SSP {}: {e}", ssp_folder.path().join(format!("{}.ssp", system.name)).display())
+    })?;
+    // Everything is written to temporary files first: a run that fails before the end replaces
+    // nothing.
+    let mut staged = Vec::new();
+    for fmu in &fmus {
+        staged.push(folders[&fmu.folder].stage(&fmu.name, &fmu.bytes)?);
     }
-    for entry in MODELS {
-        let page = Page { overview: entry.overview, sections: String::new(), platforms: &platforms };
-        let resources = (entry.resources)();
-        for &edition in entry.versions.iter().flat_map(|&version| Edition::of(version)) {
-            let dir = edition.folder(&out).join(entry.folder);
-            let path = fmu::write(edition, (entry.description)(), &page, &binaries, &dir, &resources)?;
-            println!("wrote {}", path.display());
-        }
+    let mut staged_archives = Vec::new();
+    for (name, bytes) in &archives {
+        staged_archives.push(ssp_folder.stage(name, bytes)?);
     }
-    let ssp_dir = out.join("ssp");
-    match ssp::write(&ssp::Loop::paper(), &fmu2_dir, &ssp_dir) {
-        Ok(path) => println!("wrote {}", path.display()),
-        Err(e) => {
-            return Err(format!(
-                "could not write the SSP {}: {e}",
-                ssp_dir.join(format!("{}.ssp", ssp::SYSTEM)).display()
-            )
-            .into())
-        }
+    // Another packager may have written a robot's FMU under the name meanwhile.
+    if let Some((source, spec)) = &robot {
+        robot::refuse_overwriting(spec, source, &out)?;
+    }
+    for file in staged {
+        println!("wrote {}", file.commit()?.display());
+    }
+    for path in ssp_folder.replace_set(&system.name, staged_archives)? {
+        println!("wrote {}", path.display());
     }
     println!("platforms: {}", platforms.join("; "));
     Ok(())
@@ -355,6 +409,8 @@ mod tests {
             (&["--out"], "--out needs a value"),
             (&["--out", "a", "--out", "b"], "--out is given twice"),
             (&["--check"], "go with --urdf FILE"),
+            (&["--out", ""], "--out \"\" names no folder (--out . is the current one)"),
+            (&["--urdf", ""], "--urdf \"\" names no file"),
         ] {
             assert!(parse(args).err().is_some_and(|e| e.contains(why)), "{args:?}");
         }

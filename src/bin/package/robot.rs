@@ -6,7 +6,8 @@
 //! under the same name is not overwritten.
 
 use super::documentation::Page;
-use super::fmu::{self, Binary, Edition};
+use super::fmu::{self, Archive, Binary, Edition};
+use super::output::Out;
 use ftc_fmu::core::num::Num;
 use ftc_fmu::fmu::xml::escape;
 use ftc_fmu::models::robot::{self, RobotSpec, Role};
@@ -173,33 +174,37 @@ impl Source {
     }
 }
 
-/// What a robot FMU at `path` records of where it came from: the name, file, base and tip of
-/// its arm.ini and, if a packager that records it wrote the FMU, what it recorded of the URDF
-/// (SOURCE_RESOURCE: the digest, or the path from earlier packagers). `None` for an
-/// FMU of the paper, or one that cannot be read.
-fn packaged_settings(path: &Path) -> Option<([String; 4], Option<Vec<u8>>)> {
-    let mut zip = zip::ZipArchive::new(std::fs::File::open(path).ok()?).ok()?;
-    let mut text = String::new();
-    zip.by_name(&format!("resources/{}", robot::SETTINGS_RESOURCE))
-        .ok()?
-        .take(1 << 20)
-        .read_to_string(&mut text)
-        .ok()?;
-    let settings = RobotSpec::settings_of(robot::SETTINGS_RESOURCE, &text).ok()?;
-    let source = zip.by_name(&format!("resources/{SOURCE_RESOURCE}")).ok().and_then(|entry| {
-        let mut bytes = Vec::new();
-        entry.take(1 << 16).read_to_end(&mut bytes).ok()?;
-        Some(bytes)
-    });
-    Some((settings, source))
+/// What a robot FMU holds of the robot it was packaged from.
+struct Packaged {
+    /// The name, file, base and tip of its arm.ini.
+    settings: [String; 4],
+    /// What it recorded of the URDF's path (SOURCE_RESOURCE: the digest, or the path from earlier
+    /// packagers), if the packager that wrote it recorded one.
+    source: Option<Vec<u8>>,
 }
 
-/// The FMUs of `spec` in the packager's output folder `out`, every edition.
-fn targets(spec: &RobotSpec, out: &Path) -> Vec<PathBuf> {
+/// What the FMU `file` holds of its robot; `None` for an FMU of the paper's, or a file that is no
+/// FMU this packager can read.
+fn packaged(file: std::fs::File) -> Option<Packaged> {
+    let mut zip = zip::ZipArchive::new(file).ok()?;
+    let mut read = |name: &str, at_most: u64| {
+        let entry = zip.by_name(&format!("resources/{name}")).ok()?;
+        let mut bytes = Vec::new();
+        entry.take(at_most).read_to_end(&mut bytes).ok()?;
+        Some(bytes)
+    };
+    let text = String::from_utf8(read(robot::SETTINGS_RESOURCE, 1 << 20)?).ok()?;
+    let source = read(SOURCE_RESOURCE, 1 << 16);
+    let settings = RobotSpec::settings_of(robot::SETTINGS_RESOURCE, &text).ok()?;
+    Some(Packaged { settings, source })
+}
+
+/// Where each FMU of `spec` goes under the output folder, every role and edition: (folder, file name).
+pub fn targets(spec: &RobotSpec) -> Vec<(&'static str, String)> {
     Role::ALL
         .iter()
         .flat_map(|&role| {
-            Edition::ALL.map(|edition| edition.folder(out).join(format!("{}.fmu", spec.model_identifier(role))))
+            Edition::ALL.map(|edition| (edition.folder(), format!("{}.fmu", spec.model_identifier(role))))
         })
         .collect()
 }
@@ -207,19 +212,23 @@ fn targets(spec: &RobotSpec, out: &Path) -> Vec<PathBuf> {
 /// Refuses to overwrite an FMU that holds another URDF file's arm or another chain under the same
 /// name (ur5_robot.urdf, ur5_gripper.urdf and ur5_joint_limited.urdf are all robot "ur5"), naming
 /// both files; the same file and chain, packaged again after an edit, is replaced. An FMU written
-/// before the packager recorded the URDF's path is compared by the file's name.
-pub fn refuse_overwriting(spec: &RobotSpec, source: &Source, out: &Path) -> Result<(), String> {
+/// before the packager recorded the URDF's path is compared by the file's name. A link, FIFO or
+/// anything but a regular file at an FMU's name is refused, never opened.
+pub fn refuse_overwriting(spec: &RobotSpec, source: &Source, out: &Out) -> Result<(), String> {
     let r = &spec.robot;
     let new = source.0.display();
-    for path in targets(spec, out).iter().filter(|p| p.exists()) {
-        let Some(([_, file, base, tip], old)) = packaged_settings(path) else {
+    for (folder, name) in targets(spec) {
+        let folder = out.folder(folder)?;
+        let Some(file) = folder.open(&name)? else { continue };
+        let path = folder.path().join(&name);
+        let Some(Packaged { settings: [_, file, base, tip], source: old }) = packaged(file) else {
             return Err(format!("{} exists and is no robot FMU this packager can read: not overwritten (delete it, or choose another name with --name)", path.display()));
         };
-        let other_file = match &old {
-            Some(old) => !source.is(old),
-            None => file != spec.file,
+        let same_file = match &old {
+            Some(old) => source.is(old),
+            None => file == spec.file,
         };
-        if other_file {
+        if !same_file {
             let old = match old {
                 Some(old) if !old.starts_with(b"sha256:") => String::from_utf8_lossy(&old).into_owned(),
                 Some(_) if file == spec.file => format!("another file named {} (in another folder)", shown(&file)),
@@ -261,31 +270,28 @@ pub fn system(spec: &RobotSpec) -> super::ssp::Loop<'static> {
     }
 }
 
-/// Writes the robot's three FMUs in every edition into the packager's output folder `out`
-/// (fmu/, fmu3/, fmu3/scalars/); returns their paths.
-pub fn write(
+/// The robot's three FMUs in every edition, in the order of [`targets`].
+pub fn fmus(
     spec: &RobotSpec,
     source: &Source,
     binaries: &[Binary],
     platforms: &[String],
-    out: &Path,
-) -> Result<Vec<PathBuf>, Box<dyn std::error::Error>> {
-    refuse_overwriting(spec, source, out)?;
-    print!("{}", describe(spec));
+) -> Result<Vec<Archive>, Box<dyn std::error::Error>> {
     let resources = vec![
         (robot::URDF_RESOURCE.to_string(), spec.urdf.clone().into_bytes()),
         (robot::SETTINGS_RESOURCE.to_string(), spec.settings().into_bytes()),
         (SOURCE_RESOURCE.to_string(), source.recorded()),
     ];
-    let mut written = Vec::new();
+    let mut archives = Vec::new();
     for role in Role::ALL {
         let interface = robot::interface(role, spec);
         let overview = overview(role, spec);
         let page = Page { overview: &overview, sections: joints_section(spec), platforms };
         for edition in Edition::ALL {
-            let folder = edition.folder(out);
-            written.push(fmu::write(edition, &interface.description, &page, binaries, &folder, &resources)?);
+            let d = &interface.description;
+            let bytes = fmu::archive(edition, d, &page, binaries, &resources)?;
+            archives.push(Archive { folder: edition.folder().into(), name: fmu::file_name(d), bytes });
         }
     }
-    Ok(written)
+    Ok(archives)
 }

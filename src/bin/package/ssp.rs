@@ -19,10 +19,11 @@
 //! A single archive binding every set would apply them all, or the first, in the first two.
 //!
 //! The files are written by ftc_fmu::fmu::xml::ssp from the models' descriptions, which check
-//! every connector, connection and parameter before anything is written; each archive is written
-//! to a temporary file and renamed, with fixed timestamps, so that it is reproducible and never
-//! left half-written (nor stale: a run removes every archive of the run before first, and a
-//! failed run those it wrote).
+//! every connector, connection and parameter before anything is written, with fixed timestamps,
+//! so that each archive is reproducible; each holds the FMUs of the same run (not what the FMU
+//! folder holds by then: another run may be writing there). The packager writes them through
+//! output.rs as one set per loop, so that a later run removes an archive of a set it no longer
+//! makes, and nothing else.
 //!
 //! A robot packaged from a URDF gets the same: `<NAME>Loop.ssp` of its controller and plant
 //! FMUs, with the paper's cases as its sets (`<NAME>Loop_<set>.ssp`).
@@ -34,7 +35,6 @@ use ftc_fmu::fmu::xml::ssp::{
 };
 use ftc_fmu::models::{controller, plant, presets::PRESETS};
 use std::io::Write as _;
-use std::path::{Path, PathBuf};
 use zip::write::SimpleFileOptions;
 
 pub const SYSTEM: &str = "ArmLoop";
@@ -217,145 +217,70 @@ fn with_bound(l: &Loop, set: &ParameterSet) -> Result<Contents, String> {
     Ok(Contents { ssd, sets: sets.collect() })
 }
 
-fn archive(path: &Path, contents: &Contents, fmus: &[(String, Vec<u8>)]) -> Result<(), String> {
-    let io = |e: &dyn std::fmt::Display| format!("writing {}: {e}", path.display());
-    let mut zip = zip::ZipWriter::new(std::fs::File::create(path).map_err(|e| io(&e))?);
+fn archive(contents: &Contents, fmus: &[(String, &[u8]); 2]) -> Result<Vec<u8>, String> {
+    let io = |e: zip::result::ZipError| e.to_string();
+    let mut zip = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
     // Fixed timestamps keep the archive reproducible; FMUs are zips already, stored as they are.
     let text = SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
         .last_modified_time(zip::DateTime::default());
     let stored = text.compression_method(zip::CompressionMethod::Stored);
-    zip.start_file("SystemStructure.ssd", text).map_err(|e| io(&e))?;
-    zip.write_all(contents.ssd.as_bytes()).map_err(|e| io(&e))?;
+    zip.start_file("SystemStructure.ssd", text).map_err(io)?;
+    zip.write_all(contents.ssd.as_bytes()).map_err(|e| e.to_string())?;
     for (name, bytes) in fmus {
-        zip.start_file(format!("resources/{name}"), stored).map_err(|e| io(&e))?;
-        zip.write_all(bytes).map_err(|e| io(&e))?;
+        zip.start_file(format!("resources/{name}"), stored).map_err(io)?;
+        zip.write_all(bytes).map_err(|e| e.to_string())?;
     }
     for (name, ssv) in &contents.sets {
-        zip.start_file(name.as_str(), text).map_err(|e| io(&e))?;
-        zip.write_all(ssv.as_bytes()).map_err(|e| io(&e))?;
+        zip.start_file(name.as_str(), text).map_err(io)?;
+        zip.write_all(ssv.as_bytes()).map_err(|e| e.to_string())?;
     }
-    zip.finish().map_err(|e| io(&e))?;
-    Ok(())
+    Ok(zip.finish().map_err(io)?.into_inner())
 }
 
-/// `<out_dir>/<name>.ssp`, written through a temporary file and renamed.
-fn write_archive(
-    out_dir: &Path,
-    name: &str,
-    contents: &Contents,
-    fmus: &[(String, Vec<u8>)],
-) -> Result<PathBuf, String> {
-    let path = out_dir.join(format!("{name}.ssp"));
-    let partial = out_dir.join(format!(".{name}.ssp.partial"));
-    if let Err(e) = archive(&partial, contents, fmus) {
-        let _ = std::fs::remove_file(&partial);
-        return Err(e);
-    }
-    std::fs::rename(&partial, &path)
-        .map_err(|e| format!("renaming {} to {}: {e}", partial.display(), path.display()))?;
-    Ok(path)
+/// The file names of the loop's archives, in the order [`archives`] makes them:
+/// `<name>_<set>.ssp` for every set, then `<name>.ssp`.
+pub fn names(l: &Loop) -> Result<Vec<String>, String> {
+    let mut names: Vec<String> = sets(l)?.iter().map(|s| format!("{}_{}.ssp", l.name, s.name)).collect();
+    names.push(format!("{}.ssp", l.name));
+    Ok(names)
 }
 
-/// The archives of an earlier run in `out_dir`: ArmLoop.ssp and every ArmLoop_<set>.ssp.
-fn earlier_archives(l: &Loop, out_dir: &Path) -> Result<Vec<PathBuf>, String> {
-    let entries = match std::fs::read_dir(out_dir) {
-        Ok(entries) => entries,
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Vec::new()),
-        Err(e) => return Err(format!("reading {}: {e}", out_dir.display())),
-    };
-    let mut paths = Vec::new();
-    for entry in entries {
-        let path = entry.map_err(|e| format!("reading {}: {e}", out_dir.display()))?.path();
-        let name = path.file_name().and_then(|n| n.to_str()).unwrap_or_default();
-        let system = &l.name;
-        if name == format!("{system}.ssp") || (name.starts_with(&format!("{system}_")) && name.ends_with(".ssp")) {
-            paths.push(path);
-        }
-    }
-    Ok(paths)
-}
-
-/// Writes `<out_dir>/<name>.ssp` and `<out_dir>/<name>_<set>.ssp` for every set from the FMUs
-/// in `fmu_dir`, printing each per-set archive's path, and returns `<name>.ssp`'s. On failure no
-/// archive is left behind, not even one of an earlier run (its FMUs would be stale).
-pub fn write(l: &Loop, fmu_dir: &Path, out_dir: &Path) -> Result<PathBuf, String> {
-    for path in earlier_archives(l, out_dir)? {
-        std::fs::remove_file(&path).map_err(|e| format!("removing the old {}: {e}", path.display()))?;
-    }
+/// Every archive of the loop, as (file name, bytes) in the order of [`names`], each holding
+/// `controller` and `plant`: the loop's FMI 2.0 FMUs as this run writes them.
+pub fn archives(l: &Loop, controller: &[u8], plant: &[u8]) -> Result<Vec<(String, Vec<u8>)>, String> {
     let sets = sets(l)?;
-    let main = unbound(l, &sets)?;
-    let per_set = sets
-        .iter()
-        .map(|s| Ok((format!("{}_{}", l.name, s.name), with_bound(l, s)?)))
-        .collect::<Result<Vec<_>, String>>()?;
-    let mut fmus = Vec::new();
-    for c in &system(l).components {
-        let name = format!("{}.fmu", c.model.model_identifier);
-        let path = fmu_dir.join(&name);
-        let bytes =
-            std::fs::read(&path).map_err(|e| format!("reading {} (package writes it first): {e}", path.display()))?;
-        fmus.push((name, bytes));
-    }
-    std::fs::create_dir_all(out_dir).map_err(|e| format!("creating {}: {e}", out_dir.display()))?;
-    let mut written = Vec::new();
-    let result = (|| {
-        for (name, contents) in &per_set {
-            written.push(write_archive(out_dir, name, contents, &fmus)?);
-            println!("wrote {}", written.last().unwrap().display());
-        }
-        write_archive(out_dir, &l.name, &main, &fmus)
-    })();
-    if result.is_err() {
-        for path in &written {
-            let _ = std::fs::remove_file(path);
-        }
-    }
-    result
+    let mut contents = sets.iter().map(|s| with_bound(l, s)).collect::<Result<Vec<_>, String>>()?;
+    contents.push(unbound(l, &sets)?);
+    // As the components' sources name them (see `system`).
+    let fmus = [
+        (format!("{}.fmu", l.controller.model_identifier), controller),
+        (format!("{}.fmu", l.plant.model_identifier), plant),
+    ];
+    names(l)?
+        .into_iter()
+        .zip(&contents)
+        .map(|(name, contents)| {
+            let bytes = archive(contents, &fmus).map_err(|e| format!("making {name}: {e}"))?;
+            Ok((name, bytes))
+        })
+        .collect()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    /// An empty folder of its own under the system's temporary directory.
-    fn scratch(name: &str) -> PathBuf {
-        let dir = std::env::temp_dir().join(format!("ftc_ssp_{}_{name}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&dir);
-        std::fs::create_dir_all(&dir).unwrap();
-        dir
-    }
-
-    fn names(dir: &Path) -> Vec<String> {
-        let mut names: Vec<String> =
-            std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
-        names.sort();
-        names
-    }
-
-    #[test]
-    fn a_failed_run_leaves_no_archive_not_even_one_of_an_earlier_run() {
-        let out = scratch("failed");
-        for name in ["ArmLoop.ssp", "ArmLoop_case1.ssp", "ArmLoop_dropped_set.ssp", "notes.txt"] {
-            std::fs::write(out.join(name), b"earlier").unwrap();
-        }
-        let err = write(&Loop::paper(), &out.join("no_fmus"), &out).unwrap_err();
-        assert!(err.contains("ArmController.fmu") && err.contains("package writes it first"), "{err}");
-        assert_eq!(names(&out), ["notes.txt"]);
-    }
-
     #[test]
     fn every_set_gets_an_archive_of_the_system_and_that_set_split_by_component() {
-        let (fmus, out) = (scratch("fmus"), scratch("sets"));
-        std::fs::write(fmus.join("ArmController.fmu"), b"controller").unwrap();
-        std::fs::write(fmus.join("ArmPlant.fmu"), b"plant").unwrap();
-        assert_eq!(write(&Loop::paper(), &fmus, &out).unwrap(), out.join("ArmLoop.ssp"));
-        let mut expected: Vec<String> =
-            sets(&Loop::paper()).unwrap().iter().map(|s| format!("ArmLoop_{}.ssp", s.name)).collect();
+        let l = Loop::paper();
+        let archives = archives(&l, b"controller", b"plant").unwrap();
+        let mut expected: Vec<String> = sets(&l).unwrap().iter().map(|s| format!("ArmLoop_{}.ssp", s.name)).collect();
         expected.push("ArmLoop.ssp".into());
-        expected.sort();
-        assert_eq!(names(&out), expected, "no partial file left");
-        let mut zip = zip::ZipArchive::new(std::fs::File::open(out.join("ArmLoop_case2_jacobi.ssp")).unwrap()).unwrap();
+        assert_eq!(archives.iter().map(|(name, _)| name.clone()).collect::<Vec<_>>(), expected);
+        assert_eq!(names(&l).unwrap(), expected);
+        let (_, bytes) = archives.iter().find(|(name, _)| name == "ArmLoop_case2_jacobi.ssp").unwrap();
+        let mut zip = zip::ZipArchive::new(std::io::Cursor::new(bytes)).unwrap();
         let entries: Vec<String> = zip.file_names().map(String::from).collect();
         assert_eq!(
             entries,
@@ -367,9 +292,20 @@ mod tests {
                 "resources/case2_jacobi/plant.ssv"
             ]
         );
-        let mut ssv = String::new();
-        std::io::Read::read_to_string(&mut zip.by_name("resources/case2_jacobi/controller.ssv").unwrap(), &mut ssv)
-            .unwrap();
+        let read = |zip: &mut zip::ZipArchive<_>, name: &str| {
+            let mut bytes = Vec::new();
+            std::io::Read::read_to_end(&mut zip.by_name(name).unwrap(), &mut bytes).unwrap();
+            bytes
+        };
+        assert_eq!(read(&mut zip, "resources/ArmController.fmu"), b"controller", "the run's own FMUs");
+        assert_eq!(read(&mut zip, "resources/ArmPlant.fmu"), b"plant");
+        let ssv = String::from_utf8(read(&mut zip, "resources/case2_jacobi/controller.ssv")).unwrap();
         assert!(ssv.contains("name=\"case2_jacobi\"") && ssv.contains("<ssv:Parameter name=\"input_delay\">"), "{ssv}");
+    }
+
+    #[test]
+    fn the_archives_are_the_same_bytes_every_run() {
+        let l = Loop::paper();
+        assert_eq!(archives(&l, b"c", b"p").unwrap(), archives(&l, b"c", b"p").unwrap());
     }
 }
