@@ -1,5 +1,5 @@
 //! The packager as a user installs it: `package --help`, its usage errors, the refusal to
-//! overwrite another URDF's FMUs of the same name, and (slow tier) `cargo install --path .` of it,
+//! overwrite another robot's FMUs of the same name, and (slow tier) `cargo install --path .` of it,
 //! run from an empty folder with no cargo on the PATH and no source tree to build from.
 
 mod common;
@@ -73,14 +73,19 @@ fn a_wrong_command_line_exits_2_with_the_usage() {
 /// What a packager records of a URDF at another path than the test's.
 const ELSEWHERE: &str = "sha256:0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef";
 
-/// An FMU as an earlier run wrote it, holding only what the refusal reads: its arm.ini and, when
-/// given, what it recorded of the URDF it was packaged from.
+/// An FMU of another robot as an earlier run wrote it, holding only what the refusal reads: its
+/// arm.ini, its URDF (the test's with another mass) and, when given, what it recorded of the URDF
+/// it was packaged from.
 fn earlier_fmu(path: &Path, file: &str, source: Option<&str>) -> Vec<u8> {
     std::fs::create_dir_all(path.parent().unwrap()).unwrap();
     let mut zip = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
     let options = zip::write::SimpleFileOptions::default();
     zip.start_file("resources/arm.ini", options).unwrap();
     write!(zip, "name=Prism\nfile={file}\nbase=base\ntip=l2\n").unwrap();
+    let urdf = std::fs::read_to_string(prismatic()).unwrap();
+    assert!(urdf.contains("<mass value=\"1.5\"/>"));
+    zip.start_file("resources/arm.urdf", options).unwrap();
+    zip.write_all(urdf.replace("<mass value=\"1.5\"/>", "<mass value=\"1.6\"/>").as_bytes()).unwrap();
     if let Some(source) = source {
         zip.start_file("resources/arm.source", options).unwrap();
         zip.write_all(source.as_bytes()).unwrap();
@@ -94,9 +99,9 @@ fn earlier_fmu(path: &Path, file: &str, source: Option<&str>) -> Vec<u8> {
 fn an_fmu_of_another_urdf_file_under_the_same_name_is_refused_naming_both() {
     let dir = scratch("collision");
     let urdf = prismatic().canonicalize().unwrap();
-    // A file of the same name in another folder is another robot (recorded as a digest, or as
-    // the path by earlier packagers); so is another file name in an FMU of a packager that did not
-    // record the path yet.
+    // Other URDF text from a file of the same name in another folder (recorded as a digest, or as
+    // the path by earlier packagers), or from another file name in an FMU of a packager that did
+    // not record the path yet: another robot.
     for (fmu, file, source, named) in [
         (
             "fmu/PrismController.fmu",
@@ -203,14 +208,17 @@ fn the_installed_packager_runs_from_any_folder_without_cargo_or_the_source_tree(
 
     let urdf = prismatic().canonicalize().unwrap();
     let out = dir.join("out");
-    let packaged = run(&[
-        "--urdf".as_ref(),
-        urdf.as_os_str(),
-        "--name".as_ref(),
-        "Prism".as_ref(),
-        "--out".as_ref(),
-        out.as_os_str(),
-    ]);
+    let package = |urdf: &Path| {
+        run(&[
+            "--urdf".as_ref(),
+            urdf.as_os_str(),
+            "--name".as_ref(),
+            "Prism".as_ref(),
+            "--out".as_ref(),
+            out.as_os_str(),
+        ])
+    };
+    let packaged = package(&urdf);
     assert!(packaged.status.success(), "{}", text(&packaged));
     assert!(text(&packaged).contains("win64 SKIPPED"), "the platform it does not carry is named: {}", text(&packaged));
     assert_eq!(files(&empty), Vec::<PathBuf>::new(), "with --out nothing goes to the current folder");
@@ -240,31 +248,23 @@ fn the_installed_packager_runs_from_any_folder_without_cargo_or_the_source_tree(
         instantiate(&out.join("fmu").join(format!("{model}.fmu")), &dir.join(format!("unpacked-{model}")));
     }
 
-    // The same file again replaces its FMUs; a file of the same name elsewhere is refused.
-    let again = run(&[
-        "--urdf".as_ref(),
-        urdf.as_os_str(),
-        "--name".as_ref(),
-        "Prism".as_ref(),
-        "--out".as_ref(),
-        out.as_os_str(),
-    ]);
+    // The same file again replaces its FMUs, and so does a copy of it elsewhere; a file of the same
+    // name elsewhere with other text is refused.
+    let again = package(&urdf);
     assert!(again.status.success(), "{}", text(&again));
-    let elsewhere = dir.join("elsewhere");
-    std::fs::create_dir(&elsewhere).unwrap();
-    std::fs::copy(&urdf, elsewhere.join("prismatic.urdf")).unwrap();
-    let other = elsewhere.join("prismatic.urdf").canonicalize().unwrap();
-    let refused = run(&[
-        "--urdf".as_ref(),
-        other.as_os_str(),
-        "--name".as_ref(),
-        "Prism".as_ref(),
-        "--out".as_ref(),
-        out.as_os_str(),
-    ]);
+    let copy = |folder: &str, text: &str| {
+        std::fs::create_dir(dir.join(folder)).unwrap();
+        std::fs::write(dir.join(folder).join("prismatic.urdf"), text).unwrap();
+        dir.join(folder).join("prismatic.urdf").canonicalize().unwrap()
+    };
+    let original = std::fs::read_to_string(&urdf).unwrap();
+    let copied = package(&copy("copied", &original));
+    assert!(copied.status.success(), "{}", text(&copied));
+    let other = copy("elsewhere", &original.replace("<mass value=\"1.5\"/>", "<mass value=\"1.6\"/>"));
+    let refused = package(&other);
     assert_eq!(refused.status.code(), Some(1), "{}", text(&refused));
-    // The FMUs hold a digest of the first file's path, not the path: the message names its file
-    // and says it lay elsewhere.
+    // The FMUs hold a digest of the copy's path, not the path: the message names its file and
+    // says it lay elsewhere.
     let said = String::from_utf8_lossy(&refused.stderr);
     assert!(
         said.contains("another file named prismatic.urdf (in another folder)")

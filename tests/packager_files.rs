@@ -1,8 +1,9 @@
-//! The packager's own files (issue 23 items 2–7), run as a user runs it: it writes only regular
-//! files of its own inside `--out`, never through a symbolic link or into a FIFO; through a
-//! temporary file and a rename, so that a run that dies, or runs beside another, leaves every
-//! earlier FMU and SSP whole; it removes only archives it wrote for that robot; and a bad `--out`
-//! is refused naming it and the fix.
+//! The packager's own files (issue 23 items 2–7, issue 25 item 7), run as a user runs it: it
+//! writes only regular files of its own inside `--out`, never through a symbolic link or into a
+//! FIFO; through a temporary file and a rename, so that a run that dies, or runs beside another,
+//! leaves every earlier FMU and SSP whole; it removes only archives it wrote for that robot; a bad
+//! `--out` is refused naming it and the fix; and a robot's FMUs are replaced by the same robot
+//! (the same URDF text and chain, from any copy of the file) but not by another.
 //!
 //! Refusals come before any library is built, so those tests run the packager cargo built for
 //! the tests. Full runs (slow tier) run a copy of target/release/package outside the build tree,
@@ -34,6 +35,13 @@ fn scratch(test: &str) -> PathBuf {
 
 fn prismatic() -> PathBuf {
     Path::new(CHECKOUT).join("tests/urdf/pitfalls/prismatic.urdf")
+}
+
+/// The same robot with another mass: another robot under the same name.
+fn edited(urdf: &Path) -> String {
+    let text = std::fs::read_to_string(urdf).unwrap();
+    assert!(text.contains("<mass value=\"1.5\"/>"));
+    text.replace("<mass value=\"1.5\"/>", "<mass value=\"1.6\"/>")
 }
 
 fn text(out: &Output) -> String {
@@ -129,6 +137,13 @@ fn robot_fmus(name: &str) -> Vec<String> {
         }
     }
     names
+}
+
+fn entry(fmu: &Path, name: &str) -> Vec<u8> {
+    let mut zip = zip::ZipArchive::new(std::fs::File::open(fmu).unwrap()).unwrap();
+    let mut bytes = Vec::new();
+    zip.by_name(name).unwrap_or_else(|e| panic!("{name} in {}: {e}", fmu.display())).read_to_end(&mut bytes).unwrap();
+    bytes
 }
 
 #[test]
@@ -415,5 +430,44 @@ fn temporary_names_are_the_packagers_own_and_only_its_leftovers_go() {
     for archive in ["ssp/PrismLoop.ssp", "ssp/PrismLoop_case1.ssp"] {
         assert_whole(&out.join(archive));
     }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+#[cfg_attr(not(feature = "slow-tests"), ignore = "slow tier: cargo test --features slow-tests")]
+fn the_same_urdf_from_another_copy_replaces_its_fmus_and_another_robot_does_not() {
+    let dir = scratch("copies");
+    let out = dir.join("out");
+    let copy = |folder: &str, file: &str, text: &str| {
+        let path = dir.join(folder).join(file);
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        std::fs::write(&path, text).unwrap();
+        path.canonicalize().unwrap()
+    };
+    let original = std::fs::read_to_string(prismatic()).unwrap();
+    let first = copy("venv1", "prismatic.urdf", &original);
+    packaged(&mut robot_command(installed(), &first, "Prism", &out));
+    // The same file in another venv, in a moved folder, under another file name: the same robot.
+    for (folder, file) in [("venv2", "prismatic.urdf"), ("moved/deeper", "prismatic.urdf"), ("renamed", "prism.urdf")] {
+        let urdf = copy(folder, file, &original);
+        packaged(&mut robot_command(installed(), &urdf, "Prism", &out));
+        for name in robot_fmus("Prism") {
+            let fmu = out.join(&name);
+            assert_eq!(entry(&fmu, "resources/arm.urdf"), original.as_bytes(), "{name}");
+            let ini = String::from_utf8(entry(&fmu, "resources/arm.ini")).unwrap();
+            assert!(ini.contains(&format!("file={file}\n")), "{name} from {}: {ini}", urdf.display());
+        }
+    }
+    // Another robot, from a file of the same name elsewhere: refused, naming both files.
+    let fmus = snapshot(&out);
+    let other = copy("other", "prism.urdf", &edited(&prismatic()));
+    let said = refusal(&mut robot_command(installed(), &other, "Prism", &out));
+    assert_says(&said, &["another file named prism.urdf (in another folder)", &other.display().to_string(), "--name"]);
+    assert_eq!(snapshot(&out), fmus, "its FMUs are left as they were");
+    // The file the FMUs came from, edited, is still the same robot's file: replaced.
+    let renamed = dir.join("renamed/prism.urdf");
+    std::fs::write(&renamed, edited(&prismatic())).unwrap();
+    packaged(&mut robot_command(installed(), &renamed, "Prism", &out));
+    assert_eq!(entry(&out.join("fmu/PrismPlant.fmu"), "resources/arm.urdf"), edited(&prismatic()).as_bytes());
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -133,7 +133,8 @@ from its URDF.
                  closed loop as SSP systems in DIR/ssp/ (ArmLoop.ssp)
   --urdf FILE    the robot of FILE as NAMEController.fmu, NAMEPlant.fmu and NAMEClosedLoop.fmu into
                  DIR/fmu/, DIR/fmu3/ and DIR/fmu3/scalars/, and its loop as NAMELoop.ssp (and NAMELoop_<case>.ssp) in DIR/ssp/;
-                 an FMU there packaged from another URDF file (or another chain) is not overwritten
+                 an FMU there of another robot (other URDF text from another file, or another chain)
+                 is not overwritten
   --name NAME    the FMUs' name; default: the URDF's robot name, capitalised
   --base LINK    the chain's first link; default: the URDF's root
   --tip LINK     the chain's last link; default: the leaf reached through the most movable joints

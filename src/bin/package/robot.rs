@@ -2,8 +2,9 @@
 //! controller, plant and closed-loop FMUs, each carrying the URDF and its settings in resources/ (the
 //! instance rebuilds its interface from them) and documentation listing the chain's joints,
 //! links and limits, what is held or locked at zero and the base frame's gravity, and a digest of
-//! the path of the URDF it was packaged from (resources/arm.source). An FMU of another URDF file or chain
-//! under the same name is not overwritten.
+//! the path of the URDF it was packaged from (resources/arm.source). The same robot replaces its
+//! FMUs (the same chain of the same file, edited or not, or of the same URDF text from any file:
+//! another copy, a moved folder); another robot under the same name does not.
 
 use super::documentation::Page;
 use super::fmu::{self, Archive, Binary, Edition};
@@ -181,6 +182,8 @@ struct Packaged {
     /// What it recorded of the URDF's path (SOURCE_RESOURCE: the digest, or the path from earlier
     /// packagers), if the packager that wrote it recorded one.
     source: Option<Vec<u8>>,
+    /// Its resources/arm.urdf.
+    urdf: Option<Vec<u8>>,
 }
 
 /// What the FMU `file` holds of its robot; `None` for an FMU of the paper's, or a file that is no
@@ -194,9 +197,9 @@ fn packaged(file: std::fs::File) -> Option<Packaged> {
         Some(bytes)
     };
     let text = String::from_utf8(read(robot::SETTINGS_RESOURCE, 1 << 20)?).ok()?;
-    let source = read(SOURCE_RESOURCE, 1 << 16);
+    let (source, urdf) = (read(SOURCE_RESOURCE, 1 << 16), read(robot::URDF_RESOURCE, ftc_fmu::resources::MAX_BYTES));
     let settings = RobotSpec::settings_of(robot::SETTINGS_RESOURCE, &text).ok()?;
-    Some(Packaged { settings, source })
+    Some(Packaged { settings, source, urdf })
 }
 
 /// Where each FMU of `spec` goes under the output folder, every role and edition: (folder, file name).
@@ -209,11 +212,13 @@ pub fn targets(spec: &RobotSpec) -> Vec<(&'static str, String)> {
         .collect()
 }
 
-/// Refuses to overwrite an FMU that holds another URDF file's arm or another chain under the same
-/// name (ur5_robot.urdf, ur5_gripper.urdf and ur5_joint_limited.urdf are all robot "ur5"), naming
-/// both files; the same file and chain, packaged again after an edit, is replaced. An FMU written
-/// before the packager recorded the URDF's path is compared by the file's name. A link, FIFO or
-/// anything but a regular file at an FMU's name is refused, never opened.
+/// Refuses to overwrite an FMU of another robot under the same name (ur5_robot.urdf,
+/// ur5_gripper.urdf and ur5_joint_limited.urdf are all robot "ur5"), naming both files, and an
+/// FMU of another chain. The same robot is replaced: the same chain of the same file (packaged
+/// again after an edit), or of a file with the same URDF text (a copy elsewhere, a moved folder).
+/// An FMU written before the packager recorded the URDF's path counts as of the same file if it
+/// names a file of the same name. A link, FIFO or anything but a regular file at an FMU's name is
+/// refused, never opened.
 pub fn refuse_overwriting(spec: &RobotSpec, source: &Source, out: &Out) -> Result<(), String> {
     let r = &spec.robot;
     let new = source.0.display();
@@ -221,21 +226,21 @@ pub fn refuse_overwriting(spec: &RobotSpec, source: &Source, out: &Out) -> Resul
         let folder = out.folder(folder)?;
         let Some(file) = folder.open(&name)? else { continue };
         let path = folder.path().join(&name);
-        let Some(Packaged { settings: [_, file, base, tip], source: old }) = packaged(file) else {
+        let Some(Packaged { settings: [_, file, base, tip], source: old, urdf }) = packaged(file) else {
             return Err(format!("{} exists and is no robot FMU this packager can read: not overwritten (delete it, or choose another name with --name)", path.display()));
         };
         let same_file = match &old {
             Some(old) => source.is(old),
             None => file == spec.file,
         };
-        if !same_file {
+        if !same_file && urdf.as_deref() != Some(spec.urdf.as_bytes()) {
             let old = match old {
                 Some(old) if !old.starts_with(b"sha256:") => String::from_utf8_lossy(&old).into_owned(),
                 Some(_) if file == spec.file => format!("another file named {} (in another folder)", shown(&file)),
                 _ => shown(&file),
             };
             return Err(format!(
-                "{} was packaged from {old}; {new} is another URDF file with the FMU name {}: not overwritten (choose another name with --name NAME, or delete it)",
+                "{} was packaged from {old}; {new} is another URDF file with other text, for the same FMU name {}: not overwritten (the same URDF text from any file would replace it; choose another name with --name NAME, or delete it)",
                 path.display(), spec.name
             ));
         }
