@@ -9,8 +9,9 @@ mod common;
 
 use fmi_sys::fmi2::*;
 use ftc_fmu::core::chain::Chain;
-use ftc_fmu::core::control::{ControlLaw, Controller, LowPass, TrackingGains};
+use ftc_fmu::core::control::{ControlLaw, Controller, LowPass, Sampling, TrackingGains};
 use ftc_fmu::core::eso::{EsoGains, EsoState};
+use ftc_fmu::core::friction::NominalFriction;
 use ftc_fmu::core::plant::{ArmState, Plant};
 use ftc_fmu::core::trajectory::Reference;
 use ftc_fmu::core::uncertainty::{JointFault, JointUncertainty};
@@ -93,6 +94,8 @@ fn main() {
         observer: EsoGains::from_gammas([8.0, 28.0, 7.0], 0.01).unwrap(),
         filter_time_constant: 0.0,
         torque_limit: None,
+        friction: NominalFriction::none(),
+        sampling: Sampling::euler(H),
     });
     let measured = |k: usize| reference((k % 4096) as f64 * H, &q0).position.add_scalar(1e-4);
     let (mut eso, mut t, mut k) = (EsoState::start(&q0), 0.0, 0usize);

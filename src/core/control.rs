@@ -5,9 +5,14 @@
 //!   CTC:      u = u0
 //!   CTC-ESO:  u = u0 − M(x1) ζ̂                       (Appendix A)
 //!   proposed: u = u0 − M(x1) [a2 (x1 − x̂1) + ζ̂]       (eq. 16)
+//!
+//! With joint friction in the nominal model (docs/equations.md §11), u0 gains F̂(x̂2) and every
+//! M(x1) that multiplies an acceleration becomes the sampled inertia M_h (friction.rs); without
+//! it the laws are the paper's, bit for bit.
 
 use super::arm2::TwoLinkArm;
-use super::eso::{EsoGains, EsoState};
+use super::eso::{EsoGains, EsoState, ExactStep, ObserverStep};
+use super::friction::{NominalFriction, SampledInertia};
 use super::manipulator::{Manipulator, Vector};
 use super::num::Num;
 use super::sensor::clip;
@@ -84,6 +89,30 @@ pub struct Controller<const N: usize, A> {
     pub filter_time_constant: f64,
     /// Per-joint torque limits, if the command is clipped; the observer sees the clipped torque.
     pub torque_limit: Option<Vector<N>>,
+    /// The joint friction the nominal model knows (none: the paper's controller).
+    pub friction: NominalFriction<N>,
+    /// The sample period the controller runs at and how its observer steps.
+    pub sampling: Sampling,
+}
+
+/// The sample period a controller was configured for, and how its observer advances over it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sampling {
+    /// T in s: the friction model's sampled inertia and the exact observer are made for it.
+    pub period: f64,
+    pub observer: ObserverStep,
+}
+
+impl Sampling {
+    /// The paper's digital observer: one forward-Euler step of eq. 5 per sample.
+    pub fn euler(period: f64) -> Sampling {
+        Sampling { period, observer: ObserverStep::ForwardEuler }
+    }
+
+    /// The exact sampled observer (eso.rs, `ExactStep`) for these gains at this period.
+    pub fn exact(gains: &EsoGains, period: f64) -> Result<Sampling, String> {
+        Ok(Sampling { period, observer: ObserverStep::Exact(ExactStep::new(gains, period)?) })
+    }
 }
 
 impl Controller<2, TwoLinkArm> {
@@ -97,6 +126,8 @@ impl Controller<2, TwoLinkArm> {
             observer: EsoGains::from_gammas([8.0, 28.0, 7.0], 0.01).expect("the paper's gains are Hurwitz"),
             filter_time_constant: 0.0,
             torque_limit: None,
+            friction: NominalFriction::none(),
+            sampling: Sampling::euler(1e-3),
         }
     }
 }
@@ -126,7 +157,6 @@ impl<const N: usize, A: Manipulator<N>> Controller<N, A> {
         let z1 = x1 - reference.position;
         let z2 = eso.velocity - reference.velocity;
         let (m, bias) = self.arm.inertia_and_bias(x1, &eso.velocity);
-        let inertia = m.cholesky()?;
         let v = reference.acceleration - z2 * self.tracking.kv - z1 * self.tracking.kp;
         let filtered = self.filtered_innovation(eso, x1, low_pass);
         let compensation = match self.law {
@@ -134,9 +164,28 @@ impl<const N: usize, A: Manipulator<N>> Controller<N, A> {
             ControlLaw::CtcEso => eso.unknown_input,
             ControlLaw::Proposed => filtered + eso.unknown_input,
         };
-        let unclipped = m * (v - compensation) + bias;
-        let torque = self.torque_limit.as_ref().map_or(unclipped, |limit| clip(&unclipped, limit));
-        Some(Command { torque, rigid_acceleration: EsoState::rigid_acceleration(&inertia, &bias, &torque), filtered })
+        if self.friction.is_none() {
+            let inertia = m.cholesky()?;
+            let unclipped = m * (v - compensation) + bias;
+            let torque = self.clipped(unclipped);
+            return Some(Command {
+                torque,
+                rigid_acceleration: EsoState::rigid_acceleration(&inertia, &bias, &torque),
+                filtered,
+            });
+        }
+        // With friction (§11): u = M_h (v − compensation) + bias + F̂(x̂2). The observer is
+        // told the acceleration the law asked for, exactly, plus the sampled response to what the
+        // limits took away: F̂ cancels inside its update, whatever M⁻¹B h.
+        let inertia = SampledInertia::new(&m, &self.friction.viscous, self.sampling.period)?;
+        let wanted = v - compensation;
+        let unclipped = inertia.times(&wanted) + bias + self.friction.torque(&eso.velocity);
+        let torque = self.clipped(unclipped);
+        Some(Command { torque, rigid_acceleration: wanted + inertia.solve(&(torque - unclipped)), filtered })
+    }
+
+    fn clipped(&self, torque: Vector<N>) -> Vector<N> {
+        self.torque_limit.as_ref().map_or(torque, |limit| clip(&torque, limit))
     }
 
     /// The command for a torque decided elsewhere (or restored): what the observer and the
@@ -150,18 +199,21 @@ impl<const N: usize, A: Manipulator<N>> Controller<N, A> {
         low_pass: &LowPass<N>,
     ) -> Option<Command<N>> {
         let (m, bias) = self.arm.inertia_and_bias(x1, &eso.velocity);
-        let inertia = m.cholesky()?;
         let filtered = self.filtered_innovation(eso, x1, low_pass);
-        Some(Command {
-            torque: *torque,
-            rigid_acceleration: EsoState::rigid_acceleration(&inertia, &bias, torque),
-            filtered,
-        })
+        let rigid_acceleration = if self.friction.is_none() {
+            EsoState::rigid_acceleration(&m.cholesky()?, &bias, torque)
+        } else {
+            // The sampled response of the nominal damped arm to what the torque leaves after the
+            // bias and the friction at x̂2 (§11); for the law's own torque, what it asked for.
+            let inertia = SampledInertia::new(&m, &self.friction.viscous, self.sampling.period)?;
+            inertia.solve(&(torque - bias - self.friction.torque(&eso.velocity)))
+        };
+        Some(Command { torque: *torque, rigid_acceleration, filtered })
     }
 
     /// a2 (x1 − x̂1), through the low-pass when there is one: w_k.
     fn filtered_innovation(&self, eso: &EsoState<N>, x1: &Vector<N>, low_pass: &LowPass<N>) -> Vector<N> {
-        let innovation = (x1 - eso.position) * self.observer.a2;
+        let innovation = (x1 - eso.position) * self.compensator_gain();
         if self.filter_time_constant > 0.0 {
             low_pass.filtered(&innovation)
         } else {
@@ -174,9 +226,30 @@ impl<const N: usize, A: Manipulator<N>> Controller<N, A> {
         self.command(eso, x1, reference, &LowPass::start()).map_or_else(|| Vector::<N>::repeat(f64::NAN), |c| c.torque)
     }
 
-    /// The observer state at the next sample, after `command` was applied at x1.
+    /// The gain of the proposed law's innovation term: a2 (eq. 16) with the forward-Euler
+    /// observer, l2 / T with the exact one, so that with either the sampled velocity estimate
+    /// follows x̂2+ = x̂2 + T (ẍd − kv z2 − kp z1), Theorem 2's identity at the samples.
+    pub fn compensator_gain(&self) -> f64 {
+        match &self.sampling.observer {
+            ObserverStep::ForwardEuler => self.observer.a2,
+            ObserverStep::Exact(step) => step.compensator_gain(),
+        }
+    }
+
+    /// The observer state at the next sample, after `command` was applied at x1. The forward-Euler
+    /// observer steps by h; the exact one by the period it was made for, which h must be.
     pub fn observe(&self, eso: &EsoState<N>, x1: &Vector<N>, command: &Command<N>, h: f64) -> EsoState<N> {
-        eso.euler_step_with(&self.observer, x1, &command.rigid_acceleration, h)
+        match &self.sampling.observer {
+            ObserverStep::ForwardEuler => eso.euler_step_with(&self.observer, x1, &command.rigid_acceleration, h),
+            ObserverStep::Exact(step) => {
+                debug_assert!(
+                    (h - step.period).abs() <= 1e-9 * step.period,
+                    "an exact step of {h} s made for {}",
+                    step.period
+                );
+                eso.exact_step_with(step, x1, &command.rigid_acceleration)
+            }
+        }
     }
 }
 

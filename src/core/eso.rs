@@ -57,11 +57,11 @@ impl EsoGains {
         Err(format!("the observer gains a1, a2, a3 = {} {from} are not positive finite numbers", Nums(&gains)))
     }
 
-    /// The largest step h for which one forward-Euler step of the observer's linear error
-    /// dynamics is stable: |1 + h λ| < 1 for every root λ of s³ + a1 s² + a2 s + a3, i.e.
-    /// h < −2 Re λ / |λ|². In closed form on the scaled cubic, so that it takes the same few
-    /// operations for any positive finite gains (no eigenvalue iteration on user input).
-    pub fn euler_step_limit(&self) -> f64 {
+    /// The roots of s³ + a1 s² + a2 s + a3, the observer's error poles: the real root r and the
+    /// quadratic s² + B s + C of the other two. In closed form on the scaled cubic, so that it
+    /// takes the same few operations for any positive finite gains (no eigenvalue iteration on
+    /// user input).
+    pub fn error_poles(&self) -> ErrorPoles {
         // s = σ x with σ the coefficients' scale: x³ + c1 x² + c2 x + c3 has |c_i| ≤ 1 and all
         // its roots in |x| ≤ 2, where one real root is found without overflow.
         let sigma = self.a1.max(self.a2.sqrt()).max(self.a3.cbrt());
@@ -83,33 +83,139 @@ impl EsoGains {
         }
         // The other two roots, of s² + B s + C = (s³ + a1 s² + a2 s + a3) / (s − r), from
         // Vieta's relations in whichever form does not cancel (the roots may span many decades).
-        let r = 0.5 * (lo + hi) * sigma;
+        let real = 0.5 * (lo + hi) * sigma;
         // A small root may have few exact bits (when a3 ≪ σ³): then no division by it.
-        let (b, c) = if r.abs() <= 0.5 * self.a1 {
-            let b = self.a1 + r;
-            (b, self.a2 + r * b)
+        let (b, c) = if real.abs() <= 0.5 * self.a1 {
+            let b = self.a1 + real;
+            (b, self.a2 + real * b)
         } else {
-            let c = -self.a3 / r;
-            ((c - self.a2) / r, c)
+            let c = -self.a3 / real;
+            ((c - self.a2) / real, c)
         };
-        let bound = |root: f64| if root < 0.0 { -2.0 / root } else { 0.0 };
         let tau = b.abs().max(c.abs().sqrt());
         let (bs, cs) = (b / tau, c / tau / tau);
         let discriminant = bs * bs - 4.0 * cs;
         let pair = if discriminant < 0.0 {
-            // Complex pair −B/2 ± i√(4C − B²)/2: −2 Re λ/|λ|² = B/C.
-            if b > 0.0 && c > 0.0 {
-                b / c
-            } else {
-                0.0
-            }
+            PolePair::Complex { re: -0.5 * b, im: 0.5 * (-discriminant).sqrt() * tau }
         } else {
             // The root of larger magnitude first, the other from the product C (no cancellation).
             let big = -0.5 * (bs + bs.signum() * discriminant.sqrt()) * tau;
             let small = if big != 0.0 { c / big } else { 0.0 };
-            bound(big).min(bound(small))
+            PolePair::Real(big, small)
         };
-        bound(r).min(pair)
+        ErrorPoles { real, b, c, pair }
+    }
+
+    /// The largest step h for which one forward-Euler step of the observer's linear error
+    /// dynamics is stable: |1 + h λ| < 1 for every root λ of s³ + a1 s² + a2 s + a3, i.e.
+    /// h < −2 Re λ / |λ|².
+    pub fn euler_step_limit(&self) -> f64 {
+        let poles = self.error_poles();
+        let (b, c) = (poles.b, poles.c);
+        let bound = |root: f64| if root < 0.0 { -2.0 / root } else { 0.0 };
+        let pair = match poles.pair {
+            // Complex pair −B/2 ± i√(4C − B²)/2: −2 Re λ/|λ|² = B/C.
+            PolePair::Complex { .. } => {
+                if b > 0.0 && c > 0.0 {
+                    b / c
+                } else {
+                    0.0
+                }
+            }
+            PolePair::Real(big, small) => bound(big).min(bound(small)),
+        };
+        bound(poles.real).min(pair)
+    }
+}
+
+/// The other two error poles of the observer: a complex pair re ± i im or two real roots.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PolePair {
+    Complex { re: f64, im: f64 },
+    Real(f64, f64),
+}
+
+/// The roots of s³ + a1 s² + a2 s + a3: `real`, and the pair of s² + b s + c.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ErrorPoles {
+    pub real: f64,
+    pub b: f64,
+    pub c: f64,
+    pub pair: PolePair,
+}
+
+/// How the observer advances from one sample to the next (docs/equations.md §12).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ObserverStep {
+    /// One forward-Euler step of eq. 5 (the paper's digital observer): stable only below
+    /// [`EsoGains::euler_step_limit`].
+    ForwardEuler,
+    /// The exact sampled observer: the error poles are e^{λ h} for the poles λ of eq. 5,
+    /// stable for any gains at any period.
+    Exact(ExactStep),
+}
+
+/// The exact sampled observer's innovation gains l1, l2, l3 for one sample period h: with the
+/// acceleration held over the sample (its zero-order hold),
+///
+///   x̂1+ = x̂1 + h x̂2 + h²/2 (r + ζ̂) + l1 y
+///   x̂2+ = x̂2 + h (r + ζ̂) + l2 y
+///   ζ̂+  = ζ̂ + l3 y
+///
+/// is the observer of the exactly sampled chain x1, x2, ζ whose error matrix has the
+/// eigenvalues e^{λ_i h}, λ_i the roots of s³ + a1 s² + a2 s + a3 (the error modes of eq. 5,
+/// sampled). As h → 0 the gains tend to h (a1, a2, a3), the forward-Euler step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ExactStep {
+    pub period: f64,
+    pub gain: [f64; 3],
+}
+
+impl ExactStep {
+    /// The gains for `gains` at the sample period h > 0 (finite).
+    pub fn new(gains: &EsoGains, period: f64) -> Result<ExactStep, String> {
+        if !(period > 0.0 && period.is_finite()) {
+            return Err(format!("the sample period {} s must be positive and finite", Num(period)));
+        }
+        let poles = gains.error_poles();
+        // σ = e^{λh} − 1 per pole, without cancellation for a small λh.
+        let sigma_real = (poles.real * period).exp_m1();
+        // (s − σa)(s − σb) = s² + q1 s + q0.
+        let (q1, q0) = match poles.pair {
+            PolePair::Complex { re, im } => {
+                let (growth, angle) = ((re * period).exp_m1(), im * period);
+                let half = (0.5 * angle).sin();
+                // e^{αh} cos ωh − 1 = (e^{αh} − 1) cos ωh − 2 sin²(ωh/2).
+                let real_part = growth * angle.cos() - 2.0 * half * half;
+                let imaginary = (re * period).exp() * angle.sin();
+                (-2.0 * real_part, real_part * real_part + imaginary * imaginary)
+            }
+            PolePair::Real(big, small) => {
+                let (sa, sb) = ((big * period).exp_m1(), (small * period).exp_m1());
+                (-(sa + sb), sa * sb)
+            }
+        };
+        // p(z) in s = z − 1: s³ + d2 s² + d1 s + d0; with A_d the sampled chain, the error
+        // polynomial of A_d − l C is s³ + l1 s² + (h l2 + h² l3 / 2) s + h² l3.
+        let (d2, d1, d0) = (q1 - sigma_real, q0 - sigma_real * q1, -sigma_real * q0);
+        let gain = [d2, (d1 - 0.5 * d0) / period, d0 / (period * period)];
+        if !gain.iter().all(|g| g.is_finite()) {
+            return Err(format!(
+                "the exact observer's gains {} for a1, a2, a3 = {}, {}, {} at {} s are not finite",
+                Nums(&gain),
+                Num(gains.a1),
+                Num(gains.a2),
+                Num(gains.a3),
+                Num(period)
+            ));
+        }
+        Ok(ExactStep { period, gain })
+    }
+
+    /// The gain of the proposed law's innovation term, l2 / h: with it the sampled velocity
+    /// estimate follows x̂2+ = x̂2 + h (ẍd − kv z2 − kp z1), Theorem 2's identity at the samples.
+    pub fn compensator_gain(&self) -> f64 {
+        self.gain[1] / self.period
     }
 }
 
@@ -170,6 +276,18 @@ impl<const N: usize> EsoState<N> {
             position: self.position + d.position * h,
             velocity: self.velocity + d.velocity * h,
             unknown_input: self.unknown_input + d.unknown_input * h,
+        }
+    }
+
+    /// One step of the exact sampled observer ([`ExactStep`]), given the rigid-body acceleration
+    /// r under the applied torque, held over the sample.
+    pub fn exact_step_with(&self, step: &ExactStep, x1: &Vector<N>, rigid: &Vector<N>) -> EsoState<N> {
+        let (y, h, [l1, l2, l3]) = (x1 - self.position, step.period, step.gain);
+        let acceleration = rigid + self.unknown_input;
+        EsoState {
+            position: self.position + self.velocity * h + acceleration * (0.5 * h * h) + y * l1,
+            velocity: self.velocity + acceleration * h + y * l2,
+            unknown_input: self.unknown_input + y * l3,
         }
     }
 
@@ -264,6 +382,115 @@ mod tests {
             }
             assert_eq!(s.position.norm() < 1e-3, stable, "h = {h:e}, limit = {limit:e}");
         }
+    }
+
+    /// The exact sampled observer's error matrix has the eigenvalues e^{λh} of the sampled error
+    /// modes of eq. 5, for gains from the paper's to ε = 10⁻⁵ and periods from 10 µs to 10 ms;
+    /// for a short period its gains are the forward-Euler step's, h (a1, a2, a3).
+    #[test]
+    fn the_exact_observer_samples_the_error_modes_of_eq_5() {
+        for (gamma, epsilon) in [(PAPER, 0.01), (PAPER, 1e-3), ([3.0, 3.0, 1.0], 0.02), ([20.0, 5.0, 0.1], 0.05)] {
+            let gains = EsoGains::from_gammas(gamma, epsilon).unwrap();
+            let continuous = nalgebra::Matrix3::new(-gains.a1, 1.0, 0.0, -gains.a2, 0.0, 1.0, -gains.a3, 0.0, 0.0)
+                .complex_eigenvalues();
+            for h in [1e-5, 1e-3, 1e-2] {
+                let step = ExactStep::new(&gains, h).unwrap();
+                let [l1, l2, l3] = step.gain;
+                let sampled = nalgebra::Matrix3::new(1.0 - l1, h, h * h / 2.0, -l2, 1.0, h, -l3, 0.0, 1.0);
+                // Compared by the characteristic polynomials of the matrix less the identity, in
+                // s = z − 1: near-deadbeat poles coincide (a double root's eigenvalues are only
+                // √ε-conditioned), and near 1 the coefficients in z would cancel.
+                let sigma: Vec<_> = continuous
+                    .iter()
+                    .map(|l| {
+                        let (a, b) = (l.re * h, l.im * h);
+                        let half = (0.5 * b).sin();
+                        nalgebra::Complex::new(a.exp_m1() * b.cos() - 2.0 * half * half, a.exp() * b.sin())
+                    })
+                    .collect();
+                let expected = [
+                    -(sigma[0] + sigma[1] + sigma[2]).re,
+                    (sigma[0] * sigma[1] + sigma[0] * sigma[2] + sigma[1] * sigma[2]).re,
+                    -(sigma[0] * sigma[1] * sigma[2]).re,
+                ];
+                let shifted = sampled - nalgebra::Matrix3::identity();
+                let trace = shifted.trace();
+                let ours = [-trace, 0.5 * (trace * trace - (shifted * shifted).trace()), -shifted.determinant()];
+                for (a, b) in ours.iter().zip(expected) {
+                    assert!(
+                        (a - b).abs() <= 1e-9 * b.abs().max(1e-300),
+                        "gamma {gamma:?} eps {epsilon} h {h}: {ours:?} vs {expected:?}"
+                    );
+                }
+            }
+            let tiny = 1e-8;
+            let limit = ExactStep::new(&gains, tiny).unwrap().gain;
+            for (l, a) in limit.iter().zip([gains.a1, gains.a2, gains.a3]) {
+                assert!((l / tiny / a - 1.0).abs() < 1e-3, "gamma {gamma:?} eps {epsilon}: {l:e} vs h {a:e}");
+            }
+        }
+        assert!(ExactStep::new(&EsoGains::from_gammas(PAPER, 0.01).unwrap(), 0.0).is_err());
+    }
+
+    /// Against the solution of eq. 5 as a continuous system fed the true position: on a short
+    /// period the sampled observer's estimates stay within O(h) of it; and on a motion whose
+    /// acceleration is held over each sample (what the exact step assumes), at ε = 0.001 and
+    /// h = 1 ms, where forward Euler diverges, the estimates are exact at the samples once the
+    /// error modes have decayed.
+    #[test]
+    fn the_exact_observer_follows_the_continuous_one_and_is_exact_for_held_accelerations() {
+        let gains = EsoGains::from_gammas(PAPER, 0.01).unwrap();
+        let motion = |t: f64| (0.3 * (2.0 * t).sin(), 0.6 * (2.0 * t).cos(), -1.2 * (2.0 * t).sin());
+        // Continuous: RK4 at 1 µs with the position measured continuously, no torque model (the
+        // acceleration is all ζ).
+        let f = |x: &nalgebra::Vector3<f64>, t: f64| {
+            let y = motion(t).0 - x[0];
+            nalgebra::Vector3::new(gains.a1 * y + x[1], gains.a2 * y + x[2], gains.a3 * y)
+        };
+        let (dt, mut x, mut t) = (1e-6, nalgebra::Vector3::new(0.0, 0.0, 0.0), 0.0);
+        let h = 1e-5;
+        let step = ExactStep::new(&gains, h).unwrap();
+        let mut sampled = EsoState::<1>::start(&Vector::<1>::zeros());
+        let mut worst = 0.0f64;
+        for k in 0..20_000 {
+            for _ in 0..10 {
+                let k1 = f(&x, t);
+                let k2 = f(&(x + k1 * (dt / 2.0)), t + dt / 2.0);
+                let k3 = f(&(x + k2 * (dt / 2.0)), t + dt / 2.0);
+                let k4 = f(&(x + k3 * dt), t + dt);
+                x += (k1 + (k2 + k3) * 2.0 + k4) * (dt / 6.0);
+                t += dt;
+            }
+            let q = Vector::<1>::new(motion(k as f64 * h).0);
+            sampled = sampled.exact_step_with(&step, &q, &Vector::<1>::zeros());
+            if k > 5_000 {
+                worst = worst
+                    .max((sampled.velocity[0] - x[1]).abs() / 0.6)
+                    .max((sampled.unknown_input[0] - x[2]).abs() / 1.2);
+            }
+        }
+        assert!(worst < 0.05, "relative distance to the continuous observer {worst:e}");
+        // A held acceleration: q̈ = a over each sample; ζ = a (no model).
+        let fast = EsoGains::from_gammas(PAPER, 1e-3).unwrap();
+        let h = 1e-3;
+        assert!(fast.euler_step_limit() < h);
+        let step = ExactStep::new(&fast, h).unwrap();
+        let (mut q, mut v) = (0.1, -0.2);
+        let mut exact = EsoState::<1>::start(&Vector::<1>::new(q));
+        let mut euler = exact;
+        for k in 0..2000 {
+            let a = 2.5;
+            if k > 200 {
+                let (dv, dz) = (exact.velocity[0] - v, exact.unknown_input[0] - a);
+                assert!(dv.abs() < 1e-9 && dz.abs() < 1e-9, "k = {k}: {dv:e}, {dz:e}");
+            }
+            let measured = Vector::<1>::new(q);
+            exact = exact.exact_step_with(&step, &measured, &Vector::<1>::zeros());
+            euler = euler.euler_step_with(&fast, &measured, &Vector::<1>::zeros(), h);
+            q += v * h + 0.5 * a * h * h;
+            v += a * h;
+        }
+        assert!(!(euler.position[0].abs() < 1e3), "forward Euler at 1 ms diverges at eps = 0.001: {:?}", euler);
     }
 
     /// On a plant driven by a known smooth torque, the estimates converge to the true velocity and

@@ -16,8 +16,9 @@ use super::presets::PRESETS;
 use super::registry::ModelEntry;
 use super::{torque_limit, two_link_arm};
 use crate::core::arm2::TwoLinkArm;
-use crate::core::control::{Command, ControlLaw, Controller, LowPass, TrackingGains};
+use crate::core::control::{Command, ControlLaw, Controller, LowPass, Sampling, TrackingGains};
 use crate::core::eso::{EsoGains, EsoState};
+use crate::core::friction::NominalFriction;
 use crate::core::num::Num;
 use crate::core::sampled::SampleClock;
 use crate::core::trajectory::{PaperTrajectory, Ramp, Reference, Trajectory};
@@ -233,7 +234,16 @@ fn configure<const N: usize, K: NominalArm<N>>(store: &K::Store) -> Result<Confi
         other => return Err(format!("input_delay = {other} is not 0 or 1 (samples)")),
     };
     let torque_limit = torque_limit(boolean[slots.saturate], read(r, &slots.tau_max), "tau_max")?;
-    let core = Controller { arm, law, tracking, observer, filter_time_constant: r[slots.tau_f], torque_limit };
+    let core = Controller {
+        arm,
+        law,
+        tracking,
+        observer,
+        filter_time_constant: r[slots.tau_f],
+        torque_limit,
+        friction: NominalFriction::none(),
+        sampling: Sampling::euler(sample_period),
+    };
     Ok(Config { core, external_reference, ramp_time: r[slots.ramp_time], sample_period, delayed_input })
 }
 
