@@ -27,6 +27,27 @@ pub fn run<const N: usize, P, U, C, T>(
     start: ArmState<N>,
     h: f64,
     steps: usize,
+    on_sample: impl FnMut(&Sample<N>),
+) -> Result<(), PlantError>
+where
+    P: Manipulator<N>,
+    U: Uncertainty<N>,
+    C: Manipulator<N>,
+    T: Trajectory<N>,
+{
+    run_from(plant, controller, trajectory, start, EsoState::start(&start.q), h, steps, on_sample)
+}
+
+/// `run` from a given observer state (a plant started in motion, its velocity known).
+#[allow(clippy::too_many_arguments)] // `run`'s arguments and the observer's start
+pub fn run_from<const N: usize, P, U, C, T>(
+    plant: &Plant<N, P, U>,
+    controller: &Controller<N, C>,
+    trajectory: &T,
+    start: ArmState<N>,
+    observer: EsoState<N>,
+    h: f64,
+    steps: usize,
     mut on_sample: impl FnMut(&Sample<N>),
 ) -> Result<(), PlantError>
 where
@@ -36,7 +57,7 @@ where
     T: Trajectory<N>,
 {
     let mut x = start;
-    let mut eso = EsoState::start(&x.q);
+    let mut eso = observer;
     let mut low_pass = LowPass::start();
     // Time advances as an FMU's does, t_k+1 = t_k + h, so that a master stepping FMUs the same
     // way sees bit-identical numbers.

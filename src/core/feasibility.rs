@@ -1,12 +1,14 @@
 //! Torque limits, honestly (docs/equations.md §15): the torque a reference needs, by inverse
-//! dynamics along it with the nominal friction, against the effort limits; and the reference
-//! scaled into them. Configuration time.
+//! dynamics along it with the URDF's friction (b q̇ + Fc sign q̇: a joint that creeps still
+//! needs the whole Fc), against the effort limits; and the reference scaled into them.
+//! Configuration time.
 //!
 //! The scaling is in time first (Hollerbach, "Dynamic scaling of manipulator trajectories",
 //! 1984): r_σ(t) = r(t0 + (t − t0)/σ) keeps the path and divides the inertial and Coriolis
 //! torques by σ² and the viscous one by σ; it cannot lower what gravity and Coulomb friction
 //! need, which the path alone fixes. Where those exceed a limit, the amplitude about the
-//! reference's start is scaled too: c + α (r − c), with the start c itself within the limits.
+//! reference's start is scaled too: c + α (r − c), with c the start, or where the start itself
+//! cannot be held, the pose of the path that loads the limits least.
 
 use super::friction::NominalFriction;
 use super::manipulator::{Manipulator, Vector};
@@ -34,7 +36,7 @@ pub struct TorqueProfile<const N: usize> {
     pub worst: Option<Exceedance>,
 }
 
-/// τ = M(q) q̈ + C(q, q̇) q̇ + G(q) + F̂(q̇) along the reference at t = start, start + step, …, end.
+/// τ = M(q) q̈ + C(q, q̇) q̇ + G(q) + b q̇ + Fc sign(q̇) along the reference at t = start, start + step, …, end.
 pub fn torque_profile<const N: usize, A: Manipulator<N>, T: Trajectory<N>>(
     arm: &A,
     friction: &NominalFriction<N>,
@@ -74,7 +76,8 @@ pub fn needed<const N: usize, A: Manipulator<N>>(
 }
 
 /// A reference slowed by `time` ≥ 1 and shrunk by `amplitude` ∈ (0, 1] about `centre`, both from
-/// `start`: r_s(t) = c + α (r(t0 + (t − t0)/σ) − c).
+/// `start`: r_s(t) = c + α (r(t0 + (t − t0)/σ) − c). The centre is the reference's start, or a
+/// pose of its path where the start cannot be held.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Scaled<const N: usize, T> {
     pub inner: T,
@@ -109,8 +112,9 @@ pub struct Fit<const N: usize, T> {
 /// The reference checked against `limit` over `window`, and if some joint needs more than
 /// `(1 − headroom) limit`, scaled into that: the least slowdown σ ≤ [`MOST_SLOWDOWN`] that fits
 /// (bisection to 1 %), else σ = MOST_SLOWDOWN and the largest amplitude α that fits. The headroom
-/// leaves the feedback and the fault compensation room. Err where the start itself needs more
-/// than the limit: no scaling of this reference can help.
+/// leaves the feedback and the fault compensation room; where holding the start takes more, it
+/// shrinks to half of what is left there. Err where the start itself needs more than the limit:
+/// no scaling of this reference can help.
 pub fn fit<const N: usize, A: Manipulator<N>, T: Trajectory<N> + Copy>(
     arm: &A,
     friction: &NominalFriction<N>,
@@ -120,24 +124,43 @@ pub fn fit<const N: usize, A: Manipulator<N>, T: Trajectory<N> + Copy>(
     headroom: f64,
 ) -> Result<Fit<N, T>, String> {
     let original = torque_profile(arm, friction, limit, &reference, window);
-    let usable = limit * (1.0 - headroom);
+    // Holding a pose and breaking away from it against the Coulomb friction: |G| + Fc.
+    let static_need = |q: &Vector<N>| {
+        let at_rest = Reference { position: *q, velocity: Vector::<N>::zeros(), acceleration: Vector::<N>::zeros() };
+        needed(arm, friction, &at_rest).abs() + friction.coulomb
+    };
+    let load = |need: &Vector<N>| (0..N).map(|i| need[i] / limit[i]).fold(0.0, f64::max);
+    // The amplitude shrinks about the start, or where the start cannot be held, about the pose
+    // of the path that loads the limits least.
+    let start = window.0;
+    let mut centre = reference.at(start).position;
+    if load(&static_need(&centre)) > 1.0 {
+        let samples = ((window.1 - window.0) / window.2).round().max(0.0) as usize;
+        for k in 0..=samples {
+            let q = reference.at(window.0 + k as f64 * window.2).position;
+            if load(&static_need(&q)) < load(&static_need(&centre)) {
+                centre = q;
+            }
+        }
+    }
+    let hold = static_need(&centre);
+    if let Some(i) = (0..N).find(|&i| !(hold[i] <= limit[i])) {
+        return Err(format!(
+            "holding the reference and breaking away from it needs |G| + Fc = {} on joint {} at its least loaded \
+             pose, more than its limit {}: no scaling of this reference fits the limits",
+            Num(hold[i]),
+            i + 1,
+            Num(limit[i])
+        ));
+    }
+    // The headroom shrinks, to half, where holding the start already takes more than the rest.
+    let usable = Vector::<N>::from_fn(|i, _| {
+        ((1.0 - headroom) * limit[i]).max(hold[i] + 0.5 * headroom * limit[i]).min(limit[i])
+    });
     let fits = |s: &Scaled<N, T>| torque_profile(arm, friction, &usable, s, window).worst.is_none();
-    let (start, centre) = (window.0, reference.at(window.0).position);
     let scaled = |time: f64, amplitude: f64| Scaled { inner: reference, start, centre, time, amplitude };
     if fits(&scaled(1.0, 1.0)) {
         return Ok(Fit { original, scaled: None });
-    }
-    let at_rest = Reference { position: centre, velocity: Vector::<N>::zeros(), acceleration: Vector::<N>::zeros() };
-    let hold = needed(arm, friction, &at_rest);
-    if let Some(i) = (0..N).find(|&i| !(hold[i].abs() <= usable[i])) {
-        return Err(format!(
-            "holding the reference's start needs {} on joint {}, more than {} of its limit {}: no scaling of \
-             this reference fits the limits",
-            Num(hold[i].abs()),
-            i + 1,
-            Num(usable[i]),
-            Num(limit[i])
-        ));
     }
     let choice = if fits(&scaled(MOST_SLOWDOWN, 1.0)) {
         let (mut lo, mut hi) = (1.0, MOST_SLOWDOWN);
@@ -209,8 +232,18 @@ mod tests {
             assert!(((b.position - a.position) / (2.0 * d) - r.velocity).abs().max() < 1e-7);
             assert!(((b.velocity - a.velocity) / (2.0 * d) - r.acceleration).abs().max() < 1e-6);
         }
-        // Limits below what holding the start takes cannot be met by any scaling.
-        let err = fit(&arm, &friction, &(hold.abs() * 0.5), fast, window, 0.1).unwrap_err();
-        assert!(err.contains("holding the reference's start"), "{err}");
+        // Limits below what holding any pose of the path takes cannot be met by any scaling.
+        let least = (0..=1000)
+            .map(|k| {
+                let r = Reference {
+                    velocity: Vector::<2>::zeros(),
+                    acceleration: Vector::<2>::zeros(),
+                    ..fast.at(k as f64 * 1e-2)
+                };
+                needed(&arm, &friction, &r)[0].abs() + friction.coulomb[0]
+            })
+            .fold(f64::INFINITY, f64::min);
+        let err = fit(&arm, &friction, &Vector::<2>::new(0.99 * least, 1e4), fast, window, 0.1).unwrap_err();
+        assert!(err.contains("holding the reference and breaking away"), "{err}");
     }
 }

@@ -68,6 +68,22 @@ impl<const N: usize> NominalFriction<N> {
         Vector::<N>::from_fn(|i, _| self.viscous[i] * velocity[i] + self.coulomb[i] * (velocity[i] / self.width).tanh())
     }
 
+    /// b v + Fc sign(v), sign(0) = 0: the friction a joint of the URDF feels while it slides,
+    /// what the regularised model tends to away from rest.
+    pub fn kinetic(&self, velocity: &Vector<N>) -> Vector<N> {
+        Vector::<N>::from_fn(|i, _| {
+            let v = velocity[i];
+            let sign = if v > 0.0 {
+                1.0
+            } else if v < 0.0 {
+                -1.0
+            } else {
+                0.0
+            };
+            self.viscous[i] * v + self.coulomb[i] * sign
+        })
+    }
+
     /// dF̂/dv = b + (Fc / w) (1 − tanh²(v / w)) per joint: the damping the model acts with at v.
     pub fn slope(&self, velocity: &Vector<N>) -> Vector<N> {
         Vector::<N>::from_fn(|i, _| {

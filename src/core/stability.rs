@@ -183,6 +183,33 @@ pub fn slowest_design_rate(kp: f64, kv: f64, observer: &EsoGains) -> f64 {
     tracking.min(-poles.real).min(pair)
 }
 
+/// ρ(T) of one damping mode: with the plant's damping a multiple of the model's (D = s B), the
+/// loop decouples in the modes of M⁻¹B (the observer and the tracking law act alike on every
+/// coordinate, and M_h, M⁻¹B, M⁻¹D share those modes), each a loop of one joint with M = 1 and
+/// the mode's rate λ; ρ(T) of the arm is the largest over its modes.
+pub fn mode_radius<const N: usize, A>(
+    controller: &Controller<N, A>,
+    law: ControlLaw,
+    rate: f64,
+    damping_scale: f64,
+) -> Option<f64> {
+    let one = Controller {
+        arm: FrozenArm { inertia: Matrix::<1>::identity() },
+        law,
+        tracking: controller.tracking,
+        observer: controller.observer,
+        filter_time_constant: controller.filter_time_constant,
+        torque_limit: None,
+        friction: NominalFriction {
+            viscous: Vector::<1>::new(rate),
+            coulomb: Vector::<1>::zeros(),
+            width: controller.friction.width,
+        },
+        sampling: controller.sampling,
+    };
+    radius_with(&one, law, &Matrix::<1>::identity(), &Vector::<1>::new(rate * damping_scale))
+}
+
 /// Where a loop check was made: a law, a pose and a factor on the plant's damping.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LoopCase {
@@ -215,8 +242,9 @@ impl LoopCheck {
 }
 
 /// ρ(T) for every law, at every pose (M(q) of the controller's arm there) and with the plant's
-/// viscous damping the controller's times each of `damping_scales`; the worst case and the bound.
-/// `None` if M is not positive definite at a pose.
+/// viscous damping the controller's times each of `damping_scales`, by the modes of M⁻¹B
+/// ([`mode_radius`]); the worst case and the bound. `None` if M is not positive definite at a
+/// pose.
 pub fn check_loop<const N: usize, A: Manipulator<N>>(
     controller: &Controller<N, A>,
     poses: &[Vector<N>],
@@ -224,13 +252,26 @@ pub fn check_loop<const N: usize, A: Manipulator<N>>(
 ) -> Option<LoopCheck> {
     let mut worst: Option<LoopCase> = None;
     let mut cases = 0;
+    let rates: Vec<Vector<N>> = poses
+        .iter()
+        .map(|q| {
+            Some(DampingModes::new(&Cholesky::new(&controller.arm.inertia(q))?, &controller.friction.viscous).rates)
+        })
+        .collect::<Option<_>>()?;
     for law in [ControlLaw::Ctc, ControlLaw::CtcEso, ControlLaw::Proposed] {
-        for (pose, q) in poses.iter().enumerate() {
-            let inertia = controller.arm.inertia(q);
+        for (pose, modes) in rates.iter().enumerate() {
             for &damping_scale in damping_scales {
-                let damping = controller.friction.viscous * damping_scale;
-                // A loop whose eigenvalues cannot be had counts as unstable.
-                let radius = radius_with(controller, law, &inertia, &damping).unwrap_or(f64::INFINITY);
+                let mut radius = 0.0f64;
+                let mut seen: Vec<f64> = Vec::new();
+                for &rate in modes.iter() {
+                    if seen.iter().any(|&r| (r - rate).abs() <= 1e-12 * r.abs()) {
+                        continue;
+                    }
+                    seen.push(rate);
+                    // A loop whose eigenvalues cannot be had counts as unstable.
+                    let r = mode_radius(controller, law, rate, damping_scale).unwrap_or(f64::INFINITY);
+                    radius = if r.is_nan() { f64::INFINITY } else { radius.max(r) };
+                }
                 cases += 1;
                 if worst.is_none_or(|w| !(radius <= w.radius)) {
                     worst = Some(LoopCase { law, pose, damping_scale, radius });
@@ -312,6 +353,22 @@ mod tests {
         ];
         for (k, (a, b)) in mapped.iter().zip(expected).enumerate() {
             assert!((a - b).abs() <= 1e-9 * 1e-3, "entry {k}: {a:e} vs {b:e}");
+        }
+    }
+
+    /// The loop of a coupled arm decouples in the damping modes: ρ of the full 10×10 map equals
+    /// the largest of its modes' 5×5 ones, for each law and a plant damping 10 % off.
+    #[test]
+    fn the_modes_give_the_arms_spectral_radius() {
+        let c = robot(0.003, Vector::<2>::new(4.0, 0.3), true);
+        let m = TwoLinkArm::PAPER.inertia(&Vector::<2>::new(0.2, 1.1));
+        let rates = DampingModes::new(&Cholesky::new(&m).unwrap(), &c.friction.viscous).rates;
+        for law in [ControlLaw::Ctc, ControlLaw::CtcEso, ControlLaw::Proposed] {
+            for scale in [1.0, 0.9] {
+                let full = radius_with(&c, law, &m, &(c.friction.viscous * scale)).unwrap();
+                let modes = rates.iter().map(|&r| mode_radius(&c, law, r, scale).unwrap()).fold(0.0, f64::max);
+                assert!((full - modes).abs() < 1e-9, "{law:?} ×{scale}: {full} vs {modes}");
+            }
         }
     }
 
