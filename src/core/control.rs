@@ -285,6 +285,39 @@ mod tests {
         }
     }
 
+    /// With the friction in the model, the friction at the estimate cancels inside the observer's
+    /// update exactly, however stiff (b/M up to 10⁶ 1/s): the observer is told the acceleration
+    /// the law asked for, bit for bit, and with the exact observer the proposed law keeps
+    /// Theorem 2's identity at the samples, x̂2+ = x̂2 + T (ẍd − kv z2 − kp z1).
+    #[test]
+    fn the_model_friction_cancels_in_the_observer_for_any_damping() {
+        let r = PaperTrajectory.at(1.3);
+        let eso = EsoState {
+            position: Vector::<2>::new(0.1, -0.2),
+            velocity: Vector::<2>::new(0.4, -0.3),
+            unknown_input: Vector::<2>::new(2.0, -1.0),
+        };
+        let x1 = eso.position + Vector::<2>::new(2e-5, -1e-5);
+        for b in [0.1, 10.0, 1e3, 1e6] {
+            let observer = EsoGains::from_gammas([8.0, 28.0, 7.0], 0.002).unwrap();
+            let c = Controller {
+                friction: NominalFriction::new(Vector::<2>::new(b, 0.5 * b), Vector::<2>::new(1.0, 0.3), 1e-3).unwrap(),
+                sampling: Sampling::exact(&observer, 1e-3).unwrap(),
+                observer,
+                ..controller(ControlLaw::Proposed)
+            };
+            let command = c.command(&eso, &x1, &r, &LowPass::start()).unwrap();
+            let v = r.acceleration - (eso.velocity - r.velocity) * 200.0 - (x1 - r.position) * 500.0;
+            let wanted = v - ((x1 - eso.position) * c.compensator_gain() + eso.unknown_input);
+            assert_eq!(command.rigid_acceleration, wanted, "b = {b}");
+            let next = c.observe(&eso, &x1, &command, 1e-3);
+            assert!((next.velocity - (eso.velocity + v * 1e-3)).abs().max() < 1e-12, "b = {b}: {}", next.velocity);
+            // The torque decided elsewhere but equal to the law's gives the same, to rounding.
+            let applied = c.applied(&eso, &x1, &command.torque, &LowPass::start()).unwrap();
+            assert!((applied.rigid_acceleration - wanted).abs().max() < 1e-6 * wanted.abs().max(), "b = {b}");
+        }
+    }
+
     #[test]
     fn laws_differ_only_by_their_compensation() {
         let r = PaperTrajectory.at(1.0);
