@@ -4,8 +4,6 @@
 //! modelDescription.xml the writers produce, and where the packager puts the FMU. A leaf: what
 //! the writers, the instance, the packager and the shells all need.
 
-use std::path::{Path, PathBuf};
-
 /// The FMI versions an FMU is written for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum FmiVersion {
@@ -81,13 +79,13 @@ impl Edition {
         }
     }
 
-    /// Where its FMUs go under the packager's output folder (target/ by default): fmu/, fmu3/,
-    /// fmu3/scalars/ — folders users' scripts know.
-    pub fn folder(self, out: &Path) -> PathBuf {
+    /// Where its FMUs go under the packager's output folder (target/ by default), relative to
+    /// it: fmu/, fmu3/, fmu3/scalars/ — folders users' scripts know.
+    pub fn folder(self) -> &'static str {
         match self {
-            Edition::Fmi2 => out.join("fmu"),
-            Edition::Fmi3(Flavour::Arrays) => out.join("fmu3"),
-            Edition::Fmi3(Flavour::Scalars) => out.join("fmu3").join("scalars"),
+            Edition::Fmi2 => "fmu",
+            Edition::Fmi3(Flavour::Arrays) => "fmu3",
+            Edition::Fmi3(Flavour::Scalars) => "fmu3/scalars",
         }
     }
 
