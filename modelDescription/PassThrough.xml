@@ -1,8 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="2.0" modelName="PassThrough" guid="{edc933d6-e012-506c-28b8-dfb6369c7b38}" description="Benchmark helper: copies its two inputs to twelve outputs" author="ftc-fmu" version="0.1.0" generationTool="ftc-fmu (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PassThrough" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
-  <UnitDefinitions>
-  </UnitDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Messages of calls that return fmi2Warning"/>
     <Category name="logStatusDiscard" description="Messages of calls that return fmi2Discard"/>

@@ -137,3 +137,22 @@ fn every_golden_file_belongs_to_a_model() {
         assert!(expected.contains(&path), "{path} belongs to no model of the registry");
     }
 }
+
+/// Whether `xml` has a `<UnitDefinitions>` element with no `<Unit>` inside.
+fn empty_unit_definitions(xml: &str) -> bool {
+    xml.match_indices("<UnitDefinitions>")
+        .any(|(at, open)| xml[at + open.len()..].trim_start().starts_with("</UnitDefinitions>"))
+}
+
+#[test]
+fn no_model_description_has_an_empty_unit_definitions() {
+    // The schema wants at least one Unit inside, and fmusim (v0.0.39) refuses PassThrough's FMU
+    // with an empty element: a model without units has none.
+    assert!(empty_unit_definitions("<a>\n  <UnitDefinitions>\n  </UnitDefinitions>\n</a>"));
+    for (path, xml) in files().iter().filter(|(path, _)| path.ends_with(".xml")) {
+        assert!(!empty_unit_definitions(xml), "{path} has an empty <UnitDefinitions>");
+    }
+    let pass_through = MODELS.iter().map(|entry| (entry.description)()).find(|d| d.model_identifier == "PassThrough");
+    let fmi2 = fmi2::model_description(pass_through.expect("PassThrough is in the model table"));
+    assert!(!fmi2.contains("UnitDefinitions"), "PassThrough's variables have no unit:\n{fmi2}");
+}

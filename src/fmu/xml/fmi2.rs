@@ -44,11 +44,17 @@ pub fn model_description(d: &ModelDescription) -> String {
         escape(&d.model_identifier)
     )
     .unwrap();
-    writeln!(x, "  <UnitDefinitions>").unwrap();
-    for unit in distinct(d.scalars.iter().map(|v| v.unit.as_str())) {
-        writeln!(x, r#"    <Unit name="{}"><BaseUnit {}/></Unit>"#, escape(unit), base_unit_attributes(unit)).unwrap();
+    // No element where no variable has a unit: the schema wants at least one Unit inside, and
+    // fmusim (v0.0.39) refuses an FMU with an empty one.
+    let units = distinct(d.scalars.iter().map(|v| v.unit.as_str()));
+    if !units.is_empty() {
+        writeln!(x, "  <UnitDefinitions>").unwrap();
+        for unit in units {
+            writeln!(x, r#"    <Unit name="{}"><BaseUnit {}/></Unit>"#, escape(unit), base_unit_attributes(unit))
+                .unwrap();
+        }
+        writeln!(x, "  </UnitDefinitions>").unwrap();
     }
-    writeln!(x, "  </UnitDefinitions>").unwrap();
     writeln!(x, "  <LogCategories>").unwrap();
     for c in &CATEGORIES {
         writeln!(x, r#"    <Category name="{}" description="{}"/>"#, c.name, escape(&c.description("fmi2"))).unwrap();

@@ -91,7 +91,8 @@ pub fn model_description(d: &ModelDescription, flavour: Flavour) -> String {
     .unwrap();
 
     writeln!(w, "  <UnitDefinitions>").unwrap();
-    // `s` for the independent variable.
+    // `s` for the independent variable: never an empty element (which fmusim v0.0.39 refuses; the
+    // FMI 2.0 writer omits it where no variable has a unit).
     let units = distinct(d.scalars.iter().map(|v| v.unit.as_str()).chain(["s"]));
     for unit in units {
         writeln!(w, "    <Unit name=\"{}\"><BaseUnit {}/></Unit>", escape(unit), base_unit_attributes(unit)).unwrap();
