@@ -1,16 +1,18 @@
 //! What an instance simulates, apart from how a host talks to it: the state-machine state, the
 //! values, the model and its time. This is what an FMU state saves and a serialized one holds.
 
-use super::description::{Kind, Variable};
+use super::description::{Kind, Scalar};
 use super::lifecycle::State;
 use super::model::{Exchange, Model};
+use super::store::Store;
 use crate::core::num::Num;
 
 /// Why `value` is not a value `v` can hold (finite, inside its declared range): the same check
-/// for a set and for a deserialized state. Messages are built only on refusal: an accepted value
-/// allocates nothing.
-pub fn check_value(v: &Variable, value: f64) -> Result<(), String> {
-    let refuse = |why: String| Err(format!("{} (value reference {}){why}", v.name, v.value_reference));
+/// for a set and for a deserialized state. The refusal is what follows the scalar's name in a
+/// message (" = NaN is not a finite number"), which names it as the host's FMI version does.
+/// Messages are built only on refusal: an accepted value allocates nothing.
+pub fn check_value(v: &Scalar, value: f64) -> Result<(), String> {
+    let refuse = |why: String| Err(why);
     if !value.is_finite() {
         return refuse(format!(" = {} is not a finite number", Num(value)));
     }
@@ -31,7 +33,7 @@ pub fn check_value(v: &Variable, value: f64) -> Result<(), String> {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Simulation<M: Model> {
     pub state: State,
-    pub store: M::Store,
+    pub store: Store,
     pub model: M,
     pub time: f64,
     pub stop_time: Option<f64>,
@@ -42,9 +44,9 @@ pub struct Simulation<M: Model> {
 }
 
 impl<M: Model> Simulation<M> {
-    /// A new instance holding the start values `store`; None if they are no valid model.
-    pub fn instantiated(store: M::Store) -> Result<Self, String> {
-        let model = M::initial(&store, 0.0)?;
+    /// A new instance holding the start values `store`, or why they are no valid model.
+    pub fn instantiated(resources: M::Resources, mut store: Store) -> Result<Self, String> {
+        let model = M::initial(resources, store.values_mut(), 0.0)?;
         Ok(Simulation {
             state: State::Instantiated,
             model,

@@ -4,7 +4,8 @@
 
 use crate::host::models::{all, ROBOTS};
 use crate::host::{pairs, Version};
-use ftc_fmu::models::registry::{FmiVersion, MODELS};
+use ftc_fmu::fmu::edition::FmiVersion;
+use ftc_fmu::models::registry::MODELS;
 
 #[test]
 fn the_pairs_are_every_entry_of_the_model_table_in_its_versions_and_the_test_robots() {

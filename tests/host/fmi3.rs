@@ -498,8 +498,8 @@ impl Host for Fmi3 {
 
 impl Version {
     /// The FMI 3.0 flavour of this version's description (None for FMI 2.0).
-    pub fn flavour(self) -> Option<ftc_fmu::fmu::xml::fmi3::Flavour> {
-        use ftc_fmu::fmu::xml::fmi3::Flavour;
+    pub fn flavour(self) -> Option<ftc_fmu::fmu::edition::Flavour> {
+        use ftc_fmu::fmu::edition::Flavour;
         match self {
             Version::Fmi2 => None,
             Version::Fmi3 => Some(Flavour::Arrays),

@@ -4,8 +4,10 @@
 //! version, as the packager writes them. A new entry of MODELS is here with no edit to the tests.
 
 use super::description::Description;
-use ftc_fmu::fmu::xml::fmi3::Flavour;
-use ftc_fmu::models::registry::{FmiVersion, ModelEntry, MODELS};
+use ftc_fmu::fmu::edition::Flavour;
+use ftc_fmu::fmu::edition::FmiVersion;
+use ftc_fmu::models::entry::ModelEntry;
+use ftc_fmu::models::registry::MODELS;
 use ftc_fmu::models::robot::{self, RobotSpec, Role};
 use std::fmt;
 use std::path::{Path, PathBuf};

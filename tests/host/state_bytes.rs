@@ -14,14 +14,14 @@ pub struct Crafted {
 /// The store slot of a scalar (an element by its FMI 2.0 name): no modelDescription.xml says
 /// where a state keeps a value.
 pub fn slot(model: &Model, scalar: &str) -> usize {
-    let v = model.neutral().variables.iter().find(|v| v.name == scalar);
+    let v = model.neutral().scalars.iter().find(|v| v.name == scalar);
     v.unwrap_or_else(|| panic!("{model:?} has no scalar {scalar}")).slot
 }
 
 /// How many Real and Integer slots the model's store has.
 pub fn counts(model: &Model) -> (usize, usize) {
     use ftc_fmu::fmu::description::Kind;
-    let n = |kind: Kind| model.neutral().variables.iter().filter(|v| v.kind == kind).count();
+    let n = |kind: Kind| model.neutral().scalars.iter().filter(|v| v.kind == kind).count();
     (n(Kind::Real), n(Kind::Integer))
 }
 

@@ -6,6 +6,7 @@
 //! make it read stale values, one that listed a false input dependency makes it see loops that
 //! are not there (OMSimulator iterated the two-FMU loop on ArmPlant's).
 
+use crate::host::models::loops;
 use crate::host::{pairs, Causality, Host, Kind, Pair, Variability, Variable, OK};
 
 /// A nearby value `v` accepts, other than `x`.
@@ -188,6 +189,28 @@ fn outputs_move_only_with_the_knowns_they_declare() {
                         k.name
                     );
                 }
+            }
+        }
+    }
+}
+
+#[test]
+fn the_plants_outputs_depend_on_no_input_so_a_two_fmu_loop_has_no_algebraic_loop() {
+    for (_, plant) in loops() {
+        for &version in &plant.versions {
+            let pair = Pair { version, model: plant };
+            let d = pair.description();
+            let inputs = |deps: &Option<Option<Vec<u32>>>| match deps {
+                None => 0,
+                // Listed without a dependencies attribute: on every known, the inputs too.
+                Some(None) => d.interface().filter(|k| k.causality == Causality::Input).count(),
+                Some(Some(knowns)) => knowns
+                    .iter()
+                    .filter(|&&k| d.by_reference(k).expect("a known of the file").causality == Causality::Input)
+                    .count(),
+            };
+            for v in d.interface().filter(|v| v.dependencies.is_some() || v.initial_dependencies.is_some()) {
+                assert_eq!(inputs(&v.dependencies) + inputs(&v.initial_dependencies), 0, "{pair}: {}", v.name);
             }
         }
     }
