@@ -11,9 +11,9 @@ import time
 
 # bench/ is the script's own folder, first on its path: plain_python is its neighbour.
 import plain_python
-from ftc import libcosim, master
+from ftc import libcosim, master, paths
 
-PASS_THROUGH = master.FMU_DIR / "bench" / "PassThrough.fmu"
+PASS_THROUGH = paths.fmu_dir() / "bench" / "PassThrough.fmu"
 H, STOP = 1e-3, 30.0
 
 

@@ -7,10 +7,11 @@ process; median of 7 x 20 000) and prints its numbers and the ratios (target <= 
 
 import json
 import subprocess
+from pathlib import Path
 
-from ftc import robots
+from ftc.studies import robots
 
-ROOT = robots.ROOT
+ROOT = Path(__file__).resolve().parents[1]
 
 
 def main():

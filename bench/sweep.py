@@ -22,11 +22,11 @@ import tempfile
 import time
 from pathlib import Path
 
-from ftc import master
+from ftc import paths
 from ftc.sweep import client, parts, worker
 from ftc.sweep.spec import MONITOR, load_spec
 
-ROOT = master.ROOT
+ROOT = Path(__file__).resolve().parents[1]
 
 CRITERION = ROOT / "target" / "criterion" / "closed_loop" / "core_30s_case2" / "new" / "estimates.json"
 TARGET = 0.7
@@ -59,14 +59,7 @@ stop_time = 30.0
 
 def per_path_costs() -> dict:
     """Seconds per run of case 2 on each path, one thread, this process (median of a few)."""
-    paths = {
-        k: str(v)
-        for k, v in (
-            ("closed_loop", master.CLOSED_LOOP_FMU),
-            ("controller", master.CONTROLLER_FMU),
-            ("plant", master.PLANT_FMU),
-        )
-    }
+    fmus = {role: str(paths.fmu("Arm", role)) for role in ("closed_loop", "controller", "plant")}
     base = {
         "run_id": "bench",
         "index": 0,
@@ -89,11 +82,11 @@ def per_path_costs() -> dict:
     }
     out = {}
     for name, (run, repeats) in cases.items():
-        worker.run_one(run, paths)  # instantiate
+        worker.run_one(run, fmus)  # instantiate
         times = []
         for _ in range(repeats):
             t0 = time.perf_counter()
-            row = worker.run_one(run, paths)
+            row = worker.run_one(run, fmus)
             times.append(time.perf_counter() - t0)
             assert row["status"] == "OK", row
         out[name] = statistics.median(times)
@@ -104,7 +97,7 @@ def engine_memory(runs: int = 10_000) -> tuple[float, float]:
     """RSS (MB) of this process before and after `runs` 1 s runs on one reused closed-loop instance."""
     import psutil
 
-    paths = {"closed_loop": str(master.CLOSED_LOOP_FMU)}
+    fmus = {"closed_loop": str(paths.fmu("Arm", "closed_loop"))}
     run = {
         "run_id": "memory",
         "index": 0,
@@ -117,10 +110,10 @@ def engine_memory(runs: int = 10_000) -> tuple[float, float]:
         "monitor": dict(MONITOR),
         "settings": [("plant.fault", "Integer", 2)],
     }
-    worker.run_one(run, paths)
+    worker.run_one(run, fmus)
     before = psutil.Process().memory_info().rss
     for _ in range(runs):
-        worker.run_one(run, paths)
+        worker.run_one(run, fmus)
     return before / 2**20, psutil.Process().memory_info().rss / 2**20
 
 

@@ -4,7 +4,9 @@
 # else the packager's defaults, else the first candidate tip where those are ambiguous; packaged
 # or refused and why; fault-free RMSE under the proposed law and abrupt-fault RMSE under CTC and
 # the proposed law, with the URDF's damping and the paper's gains). The header of the file says
-# how; python/ftc/survey.py (python -m ftc.survey --results) does it. A few minutes on two cores.
+# how; python/ftc/studies/survey.py (python -m ftc.studies.survey --results) does it, and appends
+# its time to results/logs/robots_all.log (not committed: the table holds only what reproduces).
+# A few minutes on two cores.
 # PYTHON overrides the interpreter (default .venv/bin/python).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,4 +18,4 @@ if [ ! -x target/release/package ] || [ ! -x "$PYTHON" ]; then
     [ -x target/release/package ] || cargo build --release --bin package
 fi
 mkdir -p results
-"$PYTHON" -m ftc.survey --results --out results/robots_all.md
+"$PYTHON" -m ftc.studies.survey --results --out results/robots_all.md

@@ -8,4 +8,4 @@ cd "$(dirname "$0")/.."
 source scripts/setup.sh
 cargo run --release --bin package
 .venv/bin/python -m ftc.sweep sweeps/tuning.toml --overwrite "$@"
-.venv/bin/python -m ftc.tuning --sweep results/sweeps/tuning
+.venv/bin/python -m ftc.studies.tuning --sweep results/sweeps/tuning

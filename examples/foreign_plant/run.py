@@ -4,7 +4,7 @@
 
 Builds PlanarArm.fmu into a temporary folder (`pythonfmu build -f planar_arm.py -d <tmp>`), sets
 the controller's nominal model (m1 ... g) to the plant's parameters as its model description
-declares them, and runs ftc_master.simulate twice: with the controller's built-in reference (the
+declares them, and runs ftc.master.simulate twice: with the controller's built-in reference (the
 paper's trajectory, blended in from the arm's start over the first second by the controller's
 ramp_time) and with an external reference computed here (a slow sinusoid within +-1 rad, starting
 at rest at q = 0, where the arm starts). Prints the RMSE per joint after 1 s.
@@ -21,7 +21,7 @@ from pathlib import Path
 
 from fmpy import read_model_description
 
-from ftc import master as ftc_master
+from ftc import master, paths
 
 HERE = Path(__file__).resolve().parent
 
@@ -77,12 +77,12 @@ def run(
     controller_values: dict | None = None,
     plant_values: dict | None = None,
     **simulate_args,
-) -> ftc_master.Run:
+) -> master.Run:
     """The closed loop with the controller's nominal model set to the plant's: the built-in
     reference (None; blended in over RAMP_TIME) or an external callable t -> (q, qdot, qddot)."""
     ramp = {"ramp_time": RAMP_TIME} if reference is None else {}
-    return ftc_master.simulate(
-        ftc_master.CONTROLLER_FMU,
+    return master.simulate(
+        paths.fmu("Arm", "controller"),
         plant_fmu,
         stop_time=stop_time,
         controller_values={**nominal_model(plant_fmu), **ramp, "law": law, **(controller_values or {})},

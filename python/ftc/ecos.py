@@ -29,11 +29,11 @@ from __future__ import annotations
 import ctypes
 import importlib.metadata
 import sys
-import xml.etree.ElementTree as ET
-import zipfile
 from pathlib import Path
 
 import numpy as np
+
+from ftc import archive
 
 TBB = "tbb12.dll" if sys.platform == "win32" else "libtbb.so.12"
 _ecospy = None
@@ -80,14 +80,12 @@ def load():
 
 
 def fmi_version(fmu: Path | str) -> str:
-    with zipfile.ZipFile(fmu) as z:
-        return ET.fromstring(z.read("modelDescription.xml")).get("fmiVersion")
+    return archive.model_description(fmu, validate=False).fmiVersion
 
 
 def has_arrays(fmu: Path | str) -> bool:
     """Whether the FMU declares a variable with a <Dimension> (FMI 3.0 arrays)."""
-    with zipfile.ZipFile(fmu) as z:
-        return ET.fromstring(z.read("modelDescription.xml")).find(".//Dimension") is not None
+    return any(getattr(v, "dimensions", None) for v in archive.model_description(fmu, validate=False).modelVariables)
 
 
 def set_value(sim, identifier: str, value):
@@ -136,9 +134,8 @@ def run(
 
 
 def _types(fmu: Path | str) -> dict:
-    from fmpy import read_model_description
-
-    return {v.name: v.type for v in read_model_description(str(fmu), validate=False).modelVariables}
+    """The FMU's variables' types by name, after the FMU is checked whole (ecos unpacks it)."""
+    return {v.name: v.type for v in archive.model_description(fmu, validate=False).modelVariables}
 
 
 def simulate_fmu(
@@ -183,7 +180,11 @@ def closed_loop(
                 "value reference, so it cannot wire the arrays q and tau; use the FMI 3.0 FMUs without arrays "
                 "(target/fmu3/scalars) or the FMI 2.0 FMUs (target/fmu)"
             )
-    joints = sum(1 for n in _types(controller_fmu) if n.startswith("q[") and n.endswith("]"))
+    types = _types(controller_fmu)
+    _types(plant_fmu)  # checked whole before ecos unpacks it
+    joints = 0
+    while f"q[{joints + 1}]" in types:
+        joints += 1
     ecospy = load()
     with ecospy.EcosSimulationStructure() as structure:
         structure.add_model("controller", str(controller_fmu))

@@ -5,64 +5,72 @@ connected values, so the controller sees q(t_k) one step late relative to ftc.ma
 (and the torque reaches the plant one step late). The tests measure what that does.
 
 The selectors are Integer parameters, which libcosim sets (it ignores FMI 2.0 Enumerations):
-`controller_values` and `plant_values` are applied as initial values. With input_delay = 1 the
+`controller_values` and `plant_values` are applied as initial values. The FMUs are checked whole
+(ftc.archive) before libcosim unpacks them. With input_delay = 1 the
 controller compensates the one-sample transfer delay.
 """
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
-from fmpy import read_model_description
 from libcosimpy.CosimEnums import CosimVariableType
 from libcosimpy.CosimExecution import CosimExecution
 from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
 from libcosimpy.CosimObserver import CosimObserver
 from libcosimpy.CosimSlave import CosimLocalSlave
 
-from ftc import master
+from ftc import archive, paths
 
 NANOS = 1_000_000_000
 
 
-def _vrs(path):
-    return {v.name: v.valueReference for v in read_model_description(str(path)).modelVariables}
-
-
-def _initial_values(ex, slave, vrs, descriptions, values):
+def _initial_values(ex, slave, variables, values):
     for name, value in (values or {}).items():
-        kind = descriptions[name].type
-        if kind == "Real":
-            ex.real_initial_value(slave, vrs[name], float(value))
-        elif kind == "Integer":
-            ex.integer_initial_value(slave, vrs[name], int(value))
-        elif kind == "Boolean":
-            ex.boolean_initial_value(slave, vrs[name], bool(value))
+        v = variables[name]
+        if v.type == "Real":
+            ex.real_initial_value(slave, v.valueReference, float(value))
+        elif v.type == "Integer":
+            ex.integer_initial_value(slave, v.valueReference, int(value))
+        elif v.type == "Boolean":
+            ex.boolean_initial_value(slave, v.valueReference, bool(value))
         else:
-            raise TypeError(f"{name}: type {kind} is not supported")
+            raise TypeError(f"{name}: type {v.type} is not supported")
 
 
 def closed_loop(
-    h: float = 1e-3, stop_time: float = 30.0, controller_values: dict | None = None, plant_values: dict | None = None
+    h: float = 1e-3,
+    stop_time: float = 30.0,
+    controller_values: dict | None = None,
+    plant_values: dict | None = None,
+    controller_fmu: Path | str | None = None,
+    plant_fmu: Path | str | None = None,
 ):
-    """Returns (t, q[2 x n], q_des[2 x n]) sampled by libcosim after every step."""
+    """The controller and the plant (default: the paper's FMI 2.0 FMUs of ftc.paths) wired for
+    every joint of the controller (plant q[i] -> controller q[i], controller tau[i] -> plant
+    tau[i]). Returns (t, q[n x samples], q_des[n x samples]) sampled by libcosim after every step."""
     log_output_level(CosimLogLevel.WARNING)
-    cv, pv = _vrs(master.CONTROLLER_FMU), _vrs(master.PLANT_FMU)
+    controller_fmu = Path(controller_fmu or paths.fmu("Arm", "controller"))
+    plant_fmu = Path(plant_fmu or paths.fmu("Arm", "plant"))
+    # Checked whole before libcosim unpacks them.
+    cv, pv = ({v.name: v for v in archive.model_description(f).modelVariables} for f in (controller_fmu, plant_fmu))
+    joints = 0
+    while f"q[{joints + 1}]" in cv:
+        joints += 1
     ex = CosimExecution.from_step_size(step_size=int(round(h * NANOS)))
-    ctrl = ex.add_local_slave(CosimLocalSlave(fmu_path=str(master.CONTROLLER_FMU), instance_name="controller"))
-    plant = ex.add_local_slave(CosimLocalSlave(fmu_path=str(master.PLANT_FMU), instance_name="plant"))
-    described = {
-        path: {v.name: v for v in read_model_description(str(path)).modelVariables}
-        for path in (master.CONTROLLER_FMU, master.PLANT_FMU)
-    }
-    _initial_values(ex, ctrl, cv, described[master.CONTROLLER_FMU], controller_values)
-    _initial_values(ex, plant, pv, described[master.PLANT_FMU], plant_values)
-    for j in ("1", "2"):
-        ex.connect_real_variables(plant, pv[f"q[{j}]"], ctrl, cv[f"q[{j}]"])
-        ex.connect_real_variables(ctrl, cv[f"tau[{j}]"], plant, pv[f"tau[{j}]"])
+    ctrl = ex.add_local_slave(CosimLocalSlave(fmu_path=str(controller_fmu), instance_name="controller"))
+    plant = ex.add_local_slave(CosimLocalSlave(fmu_path=str(plant_fmu), instance_name="plant"))
+    _initial_values(ex, ctrl, cv, controller_values)
+    _initial_values(ex, plant, pv, plant_values)
+    for j in range(1, joints + 1):
+        ex.connect_real_variables(plant, pv[f"q[{j}]"].valueReference, ctrl, cv[f"q[{j}]"].valueReference)
+        ex.connect_real_variables(ctrl, cv[f"tau[{j}]"].valueReference, plant, pv[f"tau[{j}]"].valueReference)
     steps = int(round(stop_time / h))
     observer = CosimObserver.create_time_series(buffer_size=steps + 2)
     ex.add_observer(observer)
-    watched = [(plant, pv["q[1]"]), (plant, pv["q[2]"]), (ctrl, cv["q_des[1]"]), (ctrl, cv["q_des[2]"])]
+    watched = [(plant, pv[f"q[{j}]"].valueReference) for j in range(1, joints + 1)]
+    watched += [(ctrl, cv[f"q_des[{j}]"].valueReference) for j in range(1, joints + 1)]
     for slave, vr in watched:
         observer.start_time_series(slave, value_reference=vr, variable_type=CosimVariableType.REAL)
     if not ex.simulate_until(target_time=int(round(stop_time * NANOS))):
@@ -75,7 +83,7 @@ def closed_loop(
         )
         series.append(np.asarray(values))
         t = np.asarray(times) / NANOS
-    return t, np.stack(series[:2]), np.stack(series[2:])
+    return t, np.stack(series[:joints]), np.stack(series[joints:])
 
 
 def rmse(t, q, q_des, start: float = 3.0):

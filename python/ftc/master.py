@@ -4,9 +4,13 @@ At each communication point t_k (docs/equations.md, "The master loop"):
 get plant q -> set controller q -> get controller tau -> set plant tau -> doStep both to t_k + h.
 The reproduction script and the tests use this module, as a user's own script would.
 
-`closed_loop` runs the paper's cases on ArmPlant; `simulate` runs the same loop against any FMI 2.0
+`closed_loop` runs a controller and a plant of this project (the paper's cases on ArmPlant by
+default, a robot's FMUs of any joint count alike), naming the law and the fault as the model
+descriptions list their codes; `simulate` runs the same loop against any FMI 2.0 or 3.0
 co-simulation plant with Real outputs q[i] and Real inputs tau[i] (or names mapped onto those),
-optionally with an external reference computed in Python.
+optionally with an external reference computed in Python. Every FMU is checked whole
+(ftc.archive) before its description is read or it is unpacked; the default FMUs are those of
+ftc.paths (FTC_FMU_DIR), every function takes its own.
 
 Both take FMI 3.0 co-simulation FMUs too (target/fmu3, or any with the same variables): there the
 per-joint signals are arrays (q with <Dimension start="n"/>), which this module still names by
@@ -17,88 +21,162 @@ value reference. An FMI 2.0 run makes exactly the calls it always made.
 from __future__ import annotations
 
 import contextlib
+import re
 import shutil
 import tempfile
 import weakref
-import xml.etree.ElementTree as ET
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 from fmpy.fmi3 import FMU3Slave
 
-# The repository: python/ftc/master.py -> the folder holding python/ (the package is installed editable).
-ROOT = Path(__file__).resolve().parents[2]
-FMU_DIR = ROOT / "target" / "fmu"
-CONTROLLER_FMU = FMU_DIR / "ArmController.fmu"
-PLANT_FMU = FMU_DIR / "ArmPlant.fmu"
-CLOSED_LOOP_FMU = FMU_DIR / "ArmClosedLoop.fmu"
-FMU3_DIR = ROOT / "target" / "fmu3"
-CONTROLLER_FMU3 = FMU3_DIR / "ArmController.fmu"
-PLANT_FMU3 = FMU3_DIR / "ArmPlant.fmu"
-CLOSED_LOOP_FMU3 = FMU3_DIR / "ArmClosedLoop.fmu"
+from ftc import archive, paths
 
-PRESETS_DIR = ROOT / "presets"
-PRESETS = ("paper", "paper_lpf", "quiet", "balanced", "precise")
+# Where a controller FMU carries its tuning presets, as SSP parameter sets of its own variables.
+PRESETS_FOLDER = "resources/presets/"
 
-LAWS = {"CTC": 1, "CTC_ESO": 2, "Proposed": 3}
-FAULTS = {"none": 0, "incipient": 1, "abrupt": 2}
-CASES = {1: "incipient", 2: "abrupt"}
-
-PLANT_OUTPUTS = [
-    "q[1]",
-    "q[2]",
-    "q_true[1]",
-    "q_true[2]",
-    "qdot[1]",
-    "qdot[2]",
-    "zeta[1]",
-    "zeta[2]",
-    "kappa[1]",
-    "kappa[2]",
-]
-CONTROLLER_OUTPUTS = [
-    "tau[1]",
-    "tau[2]",
-    "q_hat[1]",
-    "q_hat[2]",
-    "qdot_hat[1]",
-    "qdot_hat[2]",
-    "zeta_hat[1]",
-    "zeta_hat[2]",
-    "q_des[1]",
-    "q_des[2]",
-    "e[1]",
-    "e[2]",
-]
+# A selector's codes as its description lists them: "Control law: 1 = CTC (...), 2 = CTC_ESO (...)".
+_CODE = re.compile(r"(?:^|[:,;]\s*)(-?\d+) = ([A-Za-z][A-Za-z0-9_]*)(?=\s*(?:\(|,|;|$))")
 
 
-def load_preset(name_or_path: str | Path, fmu: Path = CONTROLLER_FMU) -> dict:
-    """The parameter values of an SSP parameter set (.ssv): a preset name from presets/ or a path.
-    Enumeration values, which SSV gives by item name, become the FMU's integer values."""
+def description_of(fmu_or_description):
+    """fmpy's ModelDescription of an FMU (checked whole first, ftc.archive), or the one given."""
+    if isinstance(fmu_or_description, (str, Path)):
+        return archive.model_description(fmu_or_description)
+    return fmu_or_description
+
+
+def selector(fmu_or_description, variable: str) -> dict:
+    """The codes of an Integer (or Enumeration) selector by name, as the model description gives
+    them: {"CTC": 1, "CTC_ESO": 2, "Proposed": 3} for ArmController's `law`. An Enumeration's
+    items, else the description's "N = name" list, which must name every code from min to max.
+    ValueError if the variable is missing or names no codes."""
+    md = description_of(fmu_or_description)
+    found = {v.name: v for v in md.modelVariables}.get(variable)
+    if found is None:
+        raise ValueError(f"{md.modelName}: no variable {variable!r}")
+    codes = selector_codes(found)
+    if not codes:
+        raise ValueError(f"{md.modelName}: {variable!r} names no codes in its description ({found.description!r})")
+    return codes
+
+
+def selector_codes(variable) -> dict:
+    """{name: code} of an fmpy ModelVariable that is a selector, or {} if it is none."""
+    declared = variable.declaredType
+    if getattr(declared, "items", None):
+        return {i.name: int(i.value) for i in declared.items}
+    if variable.type not in ("Integer", "Int32", "Enumeration") or not variable.description:
+        return {}
+    codes = {name: int(code) for code, name in _CODE.findall(variable.description)}
+    low = variable.min if variable.min is not None else getattr(declared, "min", None)
+    high = variable.max if variable.max is not None else getattr(declared, "max", None)
+    if low is None or high is None or sorted(codes.values()) != list(range(int(low), int(high) + 1)):
+        return {}  # a partial list is prose, not a selector's codes
+    return codes
+
+
+def code(fmu_or_description, variable: str, value) -> int:
+    """A selector's value as its FMU takes it: a name it lists (ValueError naming the others), or a code."""
+    if isinstance(value, str):
+        codes = selector(fmu_or_description, variable)
+        if value not in codes:
+            listed = ", ".join(f"{k} = {v}" for k, v in codes.items())
+            raise ValueError(f"{variable} = {value!r} is none of its names: {listed}")
+        return codes[value]
+    return int(value)
+
+
+def preset_carrier(controller_fmu: Path | str | None = None) -> Path:
+    """The FMU whose resources/presets/ apply to a controller: its own, or for a controller that
+    carries none (a robot's: the same tuning parameters) the paper's ArmController.fmu beside it."""
+    fmu = Path(controller_fmu or paths.fmu(paths.ARM, "controller"))
+    if _own_presets(fmu):
+        return fmu
+    paper = fmu.parent / f"{paths.ARM}{paths.ROLES['controller']}.fmu"
+    return paper if paper != fmu and paper.is_file() else fmu
+
+
+def _own_presets(fmu: Path) -> list:
+    checked = archive.check_fmu(fmu)
+    return [
+        n[len(PRESETS_FOLDER) : -len(".ssv")]
+        for n in checked.members
+        if n.startswith(PRESETS_FOLDER) and n.endswith(".ssv") and "/" not in n[len(PRESETS_FOLDER) :]
+    ]
+
+
+def presets(controller_fmu: Path | str | None = None) -> list:
+    """The names of the presets that apply to a controller FMU (default the paper's), in the order
+    its carrier holds them (`preset_carrier`: resources/presets/<name>.ssv)."""
+    return _own_presets(preset_carrier(controller_fmu))
+
+
+_SSV_VALUE = {
+    "Real": float,
+    "Integer": int,
+    "Enumeration": None,  # an item's name: resolved through the variable's type
+    "Boolean": lambda s: {"true": True, "1": True, "false": False, "0": False}[s.strip()],
+}
+
+
+def load_preset(name_or_path: str | Path, fmu: Path | str | None = None) -> dict:
+    """The parameter values of a preset for the controller FMU `fmu` (default the paper's): a name
+    of `presets(fmu)` (resources/presets/<name>.ssv of its `preset_carrier`), or the path of an
+    .ssv file (read with fmpy's read_ssv), each value checked to name a variable of `fmu`.
+    Enumeration values, which SSV gives by item name, become the FMU's integer values.
+    ValueError naming the preset and the parameter otherwise."""
+    from fmpy.ssp.ssd import read_ssv
+
+    fmu = Path(fmu or paths.fmu("Arm", "controller"))
     path = Path(name_or_path)
-    if not path.suffix:
-        path = PRESETS_DIR / f"{name_or_path}.ssv"
-    items = {t.name: {i.name: int(i.value) for i in t.items} for t in read_model_description(str(fmu)).typeDefinitions}
-    declared = {v.name: v.declaredType.name for v in read_model_description(str(fmu)).modelVariables if v.declaredType}
-    ns = {"ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
+    if path.suffix:
+        if not path.is_file():
+            raise ValueError(f"preset {str(name_or_path)!r}: no such .ssv file")
+        if path.stat().st_size > archive.MAX_XML_BYTES:
+            raise ValueError(f"preset {path}: larger than the {archive.MAX_XML_BYTES >> 20} MiB of a parameter set")
+        where, read = str(path), lambda: read_ssv(str(path), validate=False)
+    else:
+        carrier = preset_carrier(fmu)
+        names = _own_presets(carrier)
+        if str(name_or_path) not in names:
+            raise ValueError(
+                f"no preset {str(name_or_path)!r} in {carrier.name}: its presets are {', '.join(names) or 'none'}"
+            )
+        resource = f"{PRESETS_FOLDER}{name_or_path}.ssv"
+        where, read = f"{carrier}:{resource}", lambda: read_ssv(str(carrier), resource=resource, validate=False)
+    try:
+        parameter_set = read()
+    except Exception as e:  # lxml's XMLSyntaxError: not a parameter set
+        raise ValueError(f"preset {where}: not an SSP parameter set ({type(e).__name__}: {e})") from None
+    variables = {v.name: v for v in description_of(fmu).modelVariables}
     values = {}
-    for p in ET.parse(path).getroot().iterfind("ssv:Parameters/ssv:Parameter", ns):
-        (typed,) = list(p)
-        kind, value = typed.tag.split("}")[1], typed.get("value")
-        if kind == "Real":
-            values[p.get("name")] = float(value)
-        elif kind == "Enumeration":
-            values[p.get("name")] = items[declared[p.get("name")]][value]
-        elif kind == "Boolean":
-            values[p.get("name")] = value in ("true", "1")
-        else:
-            values[p.get("name")] = int(value)
+    for p in parameter_set.parameters:
+        v = variables.get(p.name)
+        if v is None:
+            raise ValueError(f"preset {where}: {p.name!r} is no variable of {fmu.name}")
+        if p.type not in _SSV_VALUE or p.value is None:
+            raise ValueError(f"preset {where}: {p.name!r} has no ssv:Real, ssv:Integer, ssv:Enumeration or ssv:Boolean")
+        try:
+            if p.type == "Enumeration":
+                values[p.name] = selector_codes(v)[p.value]
+            else:
+                values[p.name] = _SSV_VALUE[p.type](p.value)
+        except (KeyError, ValueError):
+            raise ValueError(f"preset {where}: {p.name!r} = {p.value!r} is no ssv:{p.type} value of it") from None
     return values
+
+
+def outputs(fmu_or_description, kind: str = "Real") -> list:
+    """The names of an FMU's outputs of a type ("Real" covers FMI 3.0's Float64), FMI 3.0 arrays
+    as their elements q[1] ... q[n], in the model description's order."""
+    md = description_of(fmu_or_description)
+    variables = _elements(md) if is_fmi3(md) else {v.name: v for v in md.modelVariables}
+    return [n for n, v in variables.items() if v.causality == "output" and v.type == kind]
 
 
 def is_fmi3(description) -> bool:
@@ -170,7 +248,7 @@ class Interface:
 
     def __init__(self, fmu_path: Path | str, description=None):
         self.path = Path(fmu_path)
-        self.description = description or read_model_description(str(self.path))
+        self.description = description or archive.model_description(self.path)
         self.fmi3 = is_fmi3(self.description)
         self.variables = (
             _elements(self.description) if self.fmi3 else {v.name: v for v in self.description.modelVariables}
@@ -181,11 +259,11 @@ def unzip_for(owner, fmu_path, under: str | None = None) -> str:
     """The FMU unzipped into a fresh temporary folder (in `under`, else the system's) that goes
     with `owner` as `owner.remove_unzipped`: removed when that is called (`free`), when `owner` is
     garbage-collected, or at the latest when Python exits, so that instances never freed (a failed
-    test, a dropped engine) leave no copy."""
+    test, a dropped engine) leave no copy. The FMU is checked whole first (ftc.archive)."""
     directory = tempfile.mkdtemp(dir=under)
     owner.remove_unzipped = weakref.finalize(owner, shutil.rmtree, directory, ignore_errors=True)
     try:
-        return extract(str(fmu_path), unzipdir=directory)
+        return archive.extract_fmu(fmu_path, directory)
     except BaseException:
         owner.remove_unzipped()
         raise
@@ -201,7 +279,7 @@ class Slave:
 
     def __init__(self, fmu_path: Path | str, instance_name: str, logger=None, description=None):
         self.path = Path(fmu_path)
-        self.description = description or read_model_description(str(self.path))
+        self.description = description or archive.model_description(self.path)
         self.fmi3 = is_fmi3(self.description)
         self.variables = (
             _elements(self.description) if self.fmi3 else {v.name: v for v in self.description.modelVariables}
@@ -313,7 +391,7 @@ class Run:
     t: np.ndarray
     plant: dict = field(default_factory=dict)  # plant output name -> samples
     controller: dict = field(default_factory=dict)  # controller output name -> samples
-    q_names: tuple = ("q[1]", "q[2]")  # the plant's joint positions, joint 1 first
+    q_names: tuple = ()  # the plant's joint positions, joint 1 first
 
     @property
     def joints(self) -> int:
@@ -321,13 +399,11 @@ class Run:
 
     def rmse(self, start: float = 3.0, measured: bool = True) -> np.ndarray:
         """RMSE per joint of q - q_des over t >= start (the paper's Table 2 metric), of the
-        measured q (as the paper, whose sensor is ideal) or of the true one."""
+        measured q (as the paper, whose sensor is ideal) or of the true one (q_true[i])."""
         mask = self.t >= start - 1e-9
         q = "q" if measured else "q_true"
-        e = np.stack(
-            [self.plant[f"{q}[1]"] - self.controller["q_des[1]"], self.plant[f"{q}[2]"] - self.controller["q_des[2]"]]
-        )[:, mask]
-        return np.sqrt(np.mean(e**2, axis=1))
+        e = np.stack([self.plant[f"{q}[{i}]"] - self.controller[f"q_des[{i}]"] for i in range(1, self.joints + 1)])
+        return np.sqrt(np.mean(e[:, mask] ** 2, axis=1))
 
     def tracking_rmse(self, start: float = 0.0, stop: float | None = None) -> np.ndarray:
         """RMSE per joint of the plant's q[i] (under its own name, `q_names`) minus the
@@ -428,20 +504,27 @@ def _reference_values(reference, t: float, n: int) -> list:
 
 
 def closed_loop(
-    law: str = "Proposed",
-    fault: str = "abrupt",
+    law: str | int = "Proposed",
+    fault: str | int = "abrupt",
     h: float = 1e-3,
     stop_time: float = 30.0,
     controller_values: dict | None = None,
     plant_values: dict | None = None,
-    controller_fmu: Path = CONTROLLER_FMU,
-    plant_fmu: Path = PLANT_FMU,
+    controller_fmu: Path | str | None = None,
+    plant_fmu: Path | str | None = None,
     preset: str | None = None,
     delay: int = 0,
 ) -> Run:
-    """Runs the paper's loop from t = 0 to stop_time with communication step h. `preset` names a
-    controller parameter set (presets/*.ssv) applied first; `controller_values` and `law` win over
-    it; `delay` is the computation delay in samples (see run_loop)."""
+    """Runs a controller FMU and a plant FMU of this project (default: the paper's ArmController.fmu
+    and ArmPlant.fmu in ftc.paths.fmu_dir(); a robot's of any joint count alike) from t = 0 to
+    stop_time with communication step h, recording every Real output of both. `law` and `fault`
+    are the selectors' names as the model descriptions list them ("CTC", "CTC_ESO", "Proposed";
+    "none", "incipient", "abrupt") or their codes; `preset` names a controller parameter set
+    (load_preset) applied first; `controller_values` and `law` win over it; `delay` is the
+    computation delay in samples (see run_loop)."""
+    controller_fmu = Path(controller_fmu or paths.fmu("Arm", "controller"))
+    plant_fmu = Path(plant_fmu or paths.fmu("Arm", "plant"))
+    controller, plant = archive.model_description(controller_fmu), archive.model_description(plant_fmu)
     return simulate(
         controller_fmu,
         plant_fmu,
@@ -449,12 +532,13 @@ def closed_loop(
         h=h,
         controller_values={
             **(load_preset(preset, controller_fmu) if preset else {}),
-            "law": LAWS[law],
+            "law": code(controller, "law", law),
             **(controller_values or {}),
         },
-        plant_values={"fault": FAULTS[fault], **(plant_values or {})},
-        record={"plant": PLANT_OUTPUTS, "controller": CONTROLLER_OUTPUTS},
+        plant_values={"fault": code(plant, "fault", fault), **(plant_values or {})},
+        record={"plant": outputs(plant), "controller": outputs(controller)},
         delay=delay,
+        descriptions=(controller, plant),
     )
 
 
@@ -558,6 +642,7 @@ def simulate(
     record: dict | None = None,
     start_time: float = 0.0,
     delay: int = 0,
+    descriptions: tuple | None = None,
 ) -> Run:
     """The controller FMU against any FMI 2.0 or 3.0 co-simulation plant (either FMU of either
     version), from start_time to stop_time with communication step h, in run_loop's order at
@@ -575,6 +660,8 @@ def simulate(
       out keeps its default (plant: its q's; controller: tau[i], q_des[i], e[i]).
     - delay: as in run_loop (samples of computation delay, zero torque meanwhile).
 
+    - descriptions: the two FMUs' model descriptions, if already read (ftc.archive.model_description).
+
     Returns a Run (t, plant, controller, q_names = the plant's q's): run.tracking_rmse(start, stop)."""
     if reference is not None and not callable(reference):
         raise TypeError(
@@ -582,7 +669,7 @@ def simulate(
             f"(q_ref, qdot_ref, qddot_ref), not {type(reference).__name__}"
         )
     # Every name is checked on the model descriptions, before anything is instantiated.
-    ci, pi = Interface(controller_fmu), Interface(plant_fmu)
+    ci, pi = (Interface(f, d) for f, d in zip((controller_fmu, plant_fmu), descriptions or (None, None)))
     n = _count(ci, _CONTROLLER_Q, "input")
     controller_label = _describe(ci, "controller")
     if n == 0:

@@ -31,7 +31,6 @@ master is Gauss-Seidel and runs `case2`.
 
 from __future__ import annotations
 
-import io
 import shutil
 import tempfile
 import xml.etree.ElementTree as ET
@@ -40,11 +39,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-from fmpy import read_model_description
 
-ROOT = Path(__file__).resolve().parents[2]
-SSP_DIR = ROOT / "target" / "ssp"
-SSP = SSP_DIR / "ArmLoop.ssp"
+from ftc import paths
+from ftc.archive import check_ssp, member_model_description
 
 NS = {
     "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
@@ -58,11 +55,13 @@ SETS_DIR = "resources/"
 NANOS = 1_000_000_000
 
 
-def archive(parameter_set: str) -> Path:
-    """target/ssp/ArmLoop_<set>.ssp: the system with that set bound (ValueError if there is none)."""
-    path = SSP_DIR / f"ArmLoop_{parameter_set}.ssp"
+def archive(parameter_set: str, robot: str = paths.ARM) -> Path:
+    """<FTC_SSP_DIR>/<robot>Loop_<set>.ssp (default the paper's ArmLoop_<set>.ssp): the system with
+    that set bound (ValueError if there is none)."""
+    path = paths.ssp(robot, parameter_set)
     if not path.exists():
-        written = sorted(p.stem.removeprefix("ArmLoop_") for p in SSP_DIR.glob("ArmLoop_*.ssp"))
+        prefix = f"{robot}Loop_"
+        written = sorted(p.stem.removeprefix(prefix) for p in path.parent.glob(f"{prefix}*.ssp"))
         raise ValueError(
             f"no SSP binds the parameter set {parameter_set!r}: {path} does not exist (the sets with one: "
             f"{', '.join(written) or 'none; run `cargo run --release --bin package`'})"
@@ -100,53 +99,81 @@ class System:
         """The names of the sets bound to components, sorted."""
         return sorted({name for bound in self.bindings.values() for _, name in bound})
 
+    @property
+    def joints(self) -> int:
+        """The joint count of the loop: the plant's outputs q[1], q[2], ... in a row (0 without a plant)."""
+        plant = self.components.get("plant")
+        variables = plant.variables if plant else {}
+        n = 0
+        while (v := variables.get(f"q[{n + 1}]")) is not None and v.causality == "output":
+            n += 1
+        return n
 
-def read_system(ssp: Path | str = SSP) -> System:
-    """Parses the SSD and the model descriptions of its FMUs, all from inside the archive."""
+
+def _default_experiment(ssd: bytes) -> tuple:
+    """(start, stop, step) of the SSD's DefaultExperiment as text (None where absent): fmpy's
+    read_ssd reads neither it nor OSP's fixed-step annotation."""
+    from lxml import etree
+
+    root = etree.fromstring(ssd, etree.XMLParser(resolve_entities=False, no_network=True))
+    experiment = root.find("ssd:DefaultExperiment", NS)
+    if experiment is None:
+        return None, None, None
+    fixed = experiment.find("ssd:Annotations/ssc:Annotation/osp:Algorithm/osp:FixedStepAlgorithm", NS)
+    return experiment.get("startTime"), experiment.get("stopTime"), None if fixed is None else fixed.get("baseStepSize")
+
+
+def _number(ssp: Path, what: str, text: str | None) -> float | None:
+    if text is None:
+        return None
+    try:
+        value = float(text)
+    except ValueError:
+        raise ValueError(f"{ssp.name}: the default experiment's {what} {text!r} is not a number") from None
+    if not np.isfinite(value):
+        raise ValueError(f"{ssp.name}: the default experiment's {what} {text!r} is not finite")
+    return value
+
+
+def read_system(ssp: Path | str | None = None) -> System:
+    """The system of an SSP (default: ArmLoop.ssp in ftc.paths.ssp_dir()): checked whole first,
+    its components' FMUs included (ftc.archive.check_ssp, which reads SystemStructure.ssd with
+    fmpy's read_ssd), then the model descriptions of its FMUs read from inside the archive."""
+    ssp = Path(ssp or paths.ssp())
+    checked = check_ssp(ssp)
+    sources = {c.name: c for c in checked.components}
+    components, bindings = {}, {}
+    for element in checked.ssd.system.elements:
+        if element.name not in sources:
+            continue  # a signal dictionary reference: no component
+        c = sources[element.name]
+        model = member_model_description(checked, c)
+        connectors = {k.name: k.kind for k in element.connectors}
+        components[c.name] = Component(c.name, c.source, model, connectors)
+        for b in element.parameterBindings:
+            if b.source is None:
+                raise ValueError(
+                    f"{ssp.name}: component {c.name!r} has a parameter binding without a source "
+                    "(inline values are not supported)"
+                )
+            bindings.setdefault(c.name, []).append((b.source, b.parameterValues[0].name))
+    connections = [
+        (c.startElement, c.startConnector, c.endElement, c.endConnector) for c in checked.ssd.system.connections
+    ]
     with zipfile.ZipFile(ssp) as z:
-        root = ET.fromstring(z.read(SSD))
-        system = root.find("ssd:System", NS)
-        components, bindings = {}, {}
-        for c in system.iterfind("ssd:Elements/ssd:Component", NS):
-            source = c.get("source")
-            model = read_model_description(io.BytesIO(z.read(source)), validate=False)
-            connectors = {k.get("name"): k.get("kind") for k in c.iterfind("ssd:Connectors/ssd:Connector", NS)}
-            components[c.get("name")] = Component(c.get("name"), source, model, connectors)
-            for b in c.iterfind("ssd:ParameterBindings/ssd:ParameterBinding", NS):
-                if b.get("source") is None:
-                    raise ValueError(
-                        f"{Path(ssp).name}: component {c.get('name')!r} has a parameter binding without a source "
-                        "(inline values are not supported)"
-                    )
-                if b.get("source") not in z.namelist():
-                    raise ValueError(
-                        f"{Path(ssp).name}: component {c.get('name')!r} binds {b.get('source')!r}, "
-                        "which the archive does not hold"
-                    )
-                name = ET.fromstring(z.read(b.get("source"))).get("name")
-                bindings.setdefault(c.get("name"), []).append((b.get("source"), name))
-        connections = [
-            (c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
-            for c in system.iterfind("ssd:Connections/ssd:Connection", NS)
-        ]
-        experiment = root.find("ssd:DefaultExperiment", NS)
-        start = stop = step = None
-        if experiment is not None:
-            start, stop = experiment.get("startTime"), experiment.get("stopTime")
-            fixed = experiment.find("ssd:Annotations/ssc:Annotation/osp:Algorithm/osp:FixedStepAlgorithm", NS)
-            step = None if fixed is None else fixed.get("baseStepSize")
-        sets = sorted(
-            n[len(SETS_DIR) : -len(".ssv")]
-            for n in z.namelist()
-            if n.startswith(SETS_DIR) and n.endswith(".ssv") and "/" not in n[len(SETS_DIR) :]
-        )
+        start, stop, step = _default_experiment(z.read(SSD))
+    sets = sorted(
+        n[len(SETS_DIR) : -len(".ssv")]
+        for n in checked.members
+        if n.startswith(SETS_DIR) and n.endswith(".ssv") and "/" not in n[len(SETS_DIR) :]
+    )
     return System(
-        system.get("name"),
+        checked.ssd.system.name,
         components,
         connections,
-        float(start or 0.0),
-        None if stop is None else float(stop),
-        None if step is None else float(step),
+        _number(ssp, "startTime", start) or 0.0,
+        _number(ssp, "stopTime", stop),
+        _number(ssp, "baseStepSize", step),
         sets,
         bindings,
     )
@@ -160,24 +187,27 @@ _TYPES = {
 
 
 def _read_ssv(ssp: Path | str, path: str, name: str, prefix: str = "") -> dict:
-    """The values of the .ssv file at `path` in the archive, typed, names prefixed by `prefix`."""
-    with zipfile.ZipFile(ssp) as z:
-        root = ET.fromstring(z.read(path))
+    """The values of the .ssv file at `path` in the (checked) archive, read with fmpy's read_ssv,
+    typed, names prefixed by `prefix`."""
+    from fmpy.ssp.ssd import read_ssv
+
+    try:
+        parameter_set = read_ssv(str(ssp), resource=path, validate=False)
+    except Exception as e:  # lxml's XMLSyntaxError
+        why = f"{type(e).__name__}: {e}"
+        raise ValueError(f"parameter set {name!r} ({path}): not an SSP parameter set ({why})") from None
     values = {}
-    for p in root.iterfind("ssv:Parameters/ssv:Parameter", NS):
-        typed = [e for e in p if e.tag.startswith("{" + NS["ssv"] + "}")]
-        kind = typed[0].tag.split("}")[1] if len(typed) == 1 else None
-        if kind not in _TYPES:
+    for p in parameter_set.parameters:
+        if p.type not in _TYPES:
             raise ValueError(
-                f"parameter set {name!r} ({path}): parameter {p.get('name')!r} has no ssv:Real, "
+                f"parameter set {name!r} ({path}): parameter {p.name!r} has no ssv:Real, "
                 f"ssv:Integer or ssv:Boolean value (only these are supported)"
             )
         try:
-            values[prefix + p.get("name")] = _TYPES[kind](typed[0].get("value"))
-        except (KeyError, TypeError, ValueError):
+            values[prefix + p.name] = _TYPES[p.type](p.value)
+        except (KeyError, TypeError, ValueError, AttributeError):
             raise ValueError(
-                f"parameter set {name!r} ({path}): parameter {p.get('name')!r}: "
-                f"{typed[0].get('value')!r} is not an ssv:{kind} value"
+                f"parameter set {name!r} ({path}): parameter {p.name!r}: {p.value!r} is not an ssv:{p.type} value"
             ) from None
     return values
 
@@ -192,9 +222,10 @@ def _read_set(ssp: Path | str, name: str, system: System) -> dict:
     return _read_ssv(ssp, f"{SETS_DIR}{name}.ssv", name)
 
 
-def bound_values(ssp: Path | str = SSP, system: System | None = None) -> dict:
+def bound_values(ssp: Path | str | None = None, system: System | None = None) -> dict:
     """The values the SSD binds to its components, component-qualified, in the order SSP 1.0
     applies them (a later binding wins), checked against the FMUs like any set."""
+    ssp = Path(ssp or paths.ssp())
     system = system or read_system(ssp)
     values = {}
     for component, bound in system.bindings.items():
@@ -318,7 +349,7 @@ def _with_connectors(ssp: Path, system: System, names: list, directory: Path) ->
 
 
 def simulate(
-    ssp: Path | str = SSP,
+    ssp: Path | str | None = None,
     parameter_set: str | dict | None = None,
     stop_time: float | None = None,
     step_size: float | None = None,
@@ -342,7 +373,7 @@ def simulate(
     from fmpy.ssp.simulation import simulate_ssp
     from fmpy.ssp.ssd import Parameter, ParameterSet
 
-    ssp = Path(ssp)
+    ssp = Path(ssp or paths.ssp())
     system = read_system(ssp)
     values = {**bound_values(ssp, system), **_values(ssp, system, parameter_set)}
     stop, step = _experiment(system, stop_time, step_size)
@@ -367,7 +398,7 @@ def simulate(
 
 
 def simulate_libcosim(
-    ssp: Path | str = SSP,
+    ssp: Path | str | None = None,
     parameter_set: str | dict | None = None,
     stop_time: float | None = None,
     step_size: float | None = None,
@@ -388,17 +419,11 @@ def simulate_libcosim(
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
 
-    ssp = Path(ssp)
+    ssp = Path(ssp or paths.ssp())
     system = read_system(ssp)
     values = _values(ssp, system, parameter_set)
     stop, step = _experiment(system, stop_time, step_size)
-    names = _outputs(
-        system,
-        output
-        or [
-            f"{c}.{v}[{i}]" for c, v in (("plant", "q"), ("controller", "q_des"), ("controller", "tau")) for i in (1, 2)
-        ],
-    )
+    names = _outputs(system, output or _loop_outputs(system))
     for n in names:
         if system.components[n.partition(".")[0]].variables[n.partition(".")[2]].type != "Real":
             raise ValueError(f"output {n!r}: only Real variables are recorded from libcosim")
@@ -442,7 +467,7 @@ def simulate_libcosim(
 
 
 def simulate_ecos(
-    ssp: Path | str = SSP,
+    ssp: Path | str | None = None,
     parameter_set: str | dict | None = None,
     stop_time: float | None = None,
     step_size: float | None = None,
@@ -462,7 +487,7 @@ def simulate_ecos(
     being ecos' clock (a sum of steps) after every step."""
     from ftc import ecos
 
-    ssp = Path(ssp)
+    ssp = Path(ssp or paths.ssp())
     system = read_system(ssp)
     bound = system.bound_sets
     name, values = None, {}
@@ -479,13 +504,7 @@ def simulate_ecos(
     else:
         values = check_values(system, dict(parameter_set))
     stop, step = _experiment(system, stop_time, step_size)
-    names = _outputs(
-        system,
-        output
-        or [
-            f"{c}.{v}[{i}]" for c, v in (("plant", "q"), ("controller", "q_des"), ("controller", "tau")) for i in (1, 2)
-        ],
-    )
+    names = _outputs(system, output or _loop_outputs(system))
     for n in names:
         if system.components[n.partition(".")[0]].variables[n.partition(".")[2]].type != "Real":
             raise ValueError(f"output {n!r}: only Real variables are recorded from ecos")
@@ -499,9 +518,26 @@ def simulate_ecos(
     return result
 
 
+def _loop_outputs(system: System) -> list:
+    """What the runners record by default: plant.q[i], controller.q_des[i], controller.tau[i] for
+    every joint of the system."""
+    signals = (("plant", "q"), ("controller", "q_des"), ("controller", "tau"))
+    return [f"{c}.{v}[{i}]" for c, v in signals for i in range(1, system.joints + 1)]
+
+
 def rmse(result: np.ndarray, start: float = 3.0) -> np.ndarray:
-    """RMSE per joint of plant.q[i] - controller.q_des[i] over time >= start (as ftc.master.Run.rmse)."""
+    """RMSE per joint of plant.q[i] - controller.q_des[i] over time >= start (as ftc.master.Run.rmse),
+    for every joint i the result holds both of."""
     mask = result["time"] >= start - 1e-9
+    names = set(result.dtype.names)
+    n = 0
+    while f"plant.q[{n + 1}]" in names and f"controller.q_des[{n + 1}]" in names:
+        n += 1
+    if n == 0:
+        raise ValueError("rmse needs plant.q[i] and controller.q_des[i] in the result")
     return np.array(
-        [np.sqrt(np.mean((result[f"plant.q[{i}]"] - result[f"controller.q_des[{i}]"])[mask] ** 2)) for i in (1, 2)]
+        [
+            np.sqrt(np.mean((result[f"plant.q[{i}]"] - result[f"controller.q_des[{i}]"])[mask] ** 2))
+            for i in range(1, n + 1)
+        ]
     )

@@ -24,9 +24,9 @@ def robots_dir() -> Path:
 
 @pytest.fixture(scope="module")
 def tool():
-    subprocess.run(
-        ["cargo", "build", "--release", "--example", "chain_dynamics"], cwd=ROOT, check=True, capture_output=True
-    )
+    """examples/chain_dynamics, built by scripts/test.sh before pytest (never here)."""
+    if not TOOL.is_file():
+        pytest.fail(f"{TOOL} is not built: run `cargo build --release --example chain_dynamics` (scripts/test.sh does)")
     return TOOL
 
 

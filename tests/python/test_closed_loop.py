@@ -3,15 +3,16 @@
 import numpy as np
 import pytest
 
+import packaged
 from ftc import master
-from ftc.reproduce import PAPER_TABLE2
+from ftc.studies.reproduce import PAPER_TABLE2
 
 
 @pytest.fixture(scope="module")
 def rmse():
     return {
-        case: {law: master.closed_loop(law=law, fault=fault).rmse() for law in master.LAWS}
-        for case, fault in master.CASES.items()
+        case: {law: master.closed_loop(law=law, fault=fault).rmse() for law in packaged.LAWS}
+        for case, fault in packaged.CASES.items()
     }
 
 

@@ -4,8 +4,11 @@ the same metrics computed from the two-FMU run's 1 ms samples (tuning.py's defin
 import numpy as np
 import pytest
 
-from ftc import master, tuning
-from ftc.master import CLOSED_LOOP_FMU, Slave
+import packaged
+from ftc import master
+from ftc.master import Slave
+from ftc.studies import tuning
+from packaged import CLOSED_LOOP as CLOSED_LOOP_FMU
 
 METRICS = [
     "monitor.rmse[1]",
@@ -41,7 +44,7 @@ def test_monitor_equals_the_metrics_of_the_recorded_two_fmu_run(law):
     two_fmus = master.closed_loop(law=law, fault="abrupt", plant_values=noise)
     rmse, torque_noise = tuning.metrics(two_fmus)
     got = run_closed_loop(
-        {"controller.law": master.LAWS[law], "plant.fault": 2, **{f"plant.{k}": v for k, v in noise.items()}}
+        {"controller.law": packaged.LAWS[law], "plant.fault": 2, **{f"plant.{k}": v for k, v in noise.items()}}
     )
     assert np.sqrt((got["monitor.rmse[1]"] ** 2 + got["monitor.rmse[2]"] ** 2) / 2) == pytest.approx(rmse, rel=1e-9)
     assert np.sqrt((got["monitor.torque_noise[1]"] ** 2 + got["monitor.torque_noise[2]"] ** 2) / 2) == pytest.approx(
@@ -64,7 +67,7 @@ def test_monitor_equals_the_metrics_of_the_recorded_two_fmu_run(law):
 def test_the_laws_order_as_in_the_paper_by_the_monitor_alone():
     rmse = {
         law: run_closed_loop({"controller.law": code, "plant.fault": 2})["monitor.rmse[1]"]
-        for law, code in master.LAWS.items()
+        for law, code in packaged.LAWS.items()
     }
     # Table 2's ordering, CTC >> CTC-ESO > proposed (the paper: CTC-ESO about 2.5x the proposed).
     assert rmse["CTC"] > 5 * rmse["CTC_ESO"] and rmse["CTC_ESO"] > 2 * rmse["Proposed"], rmse

@@ -21,12 +21,13 @@ from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi2 import FMU2Slave
 from fmpy.fmi3 import FMU3Slave
 
+import packaged
 from ftc import ecos, master, ssp
 
-FMU2, FMU3 = master.ROOT / "target" / "fmu", master.ROOT / "target" / "fmu3"
+FMU2, FMU3 = packaged.CHECKOUT / "target" / "fmu", packaged.CHECKOUT / "target" / "fmu3"
 FMU3_SCALARS = FMU3 / "scalars"
 STEP = 1e-3
-SETS = ["case1", "case2", "case2_jacobi", *(f"preset_{p.stem}" for p in sorted(master.PRESETS_DIR.glob("*.ssv")))]
+SETS = ["case1", "case2", "case2_jacobi", *(f"preset_{p}" for p in sorted(packaged.PRESETS))]
 
 
 @pytest.fixture(scope="module")
@@ -263,7 +264,7 @@ def test_an_fmi3_fmu_run_through_scalars_only_works_in_ecos():
 
 def test_ecos_runs_the_main_archive_with_the_models_start_values():
     # ArmLoop.ssp binds nothing: no fault, the proposed law, input_delay = 0 under a Jacobi master.
-    result = ssp.simulate_ecos(ssp.SSP, stop_time=12.0, output=["plant.q[1]", "plant.q[2]", "plant.kappa[1]"])
+    result = ssp.simulate_ecos(packaged.SSP, stop_time=12.0, output=["plant.q[1]", "plant.q[2]", "plant.kappa[1]"])
     assert len(result) == 12000 and np.all(result["plant.kappa[1]"] == 0)
     assert all(np.all(np.isfinite(result[n])) for n in result.dtype.names)
     assert np.ptp(result["plant.q[1]"]) > 0.1
@@ -310,8 +311,12 @@ def nothing_runs(monkeypatch):
 @pytest.mark.parametrize(
     "archive, name, message",
     [
-        (ssp.SSP, "case2_jacobi", r"ArmLoop.ssp binds none, not 'case2_jacobi'; ArmLoop_case2_jacobi.ssp binds it"),
-        (ssp.SSP_DIR / "ArmLoop_case2.ssp", "case1", r"ArmLoop_case2.ssp binds case2, not 'case1'"),
+        (
+            packaged.SSP,
+            "case2_jacobi",
+            r"ArmLoop.ssp binds none, not 'case2_jacobi'; ArmLoop_case2_jacobi.ssp binds it",
+        ),
+        (packaged.SSP_DIR / "ArmLoop_case2.ssp", "case1", r"ArmLoop_case2.ssp binds case2, not 'case1'"),
     ],
 )
 def test_a_set_ecos_would_silently_skip_is_refused_before_it_runs(nothing_runs, archive, name, message):
@@ -321,7 +326,7 @@ def test_a_set_ecos_would_silently_skip_is_refused_before_it_runs(nothing_runs, 
 
 def test_values_for_ecos_are_checked_before_it_runs(nothing_runs):
     with pytest.raises(ValueError, match=r"'law' of component 'controller' = 4 lies outside \[1, 3\]"):
-        ssp.simulate_ecos(ssp.SSP, {"controller.law": 4})
+        ssp.simulate_ecos(packaged.SSP, {"controller.law": 4})
 
 
 def test_fmi3GetVersion_that_ecos_says_is_missing_is_exported(tmp_path, capfd):

@@ -16,16 +16,17 @@ from fmpy import read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
+import packaged
 from ftc import master
 
-FMU2 = {p.stem: p for p in (master.CONTROLLER_FMU, master.PLANT_FMU, master.CLOSED_LOOP_FMU)}
-FMU3 = {p.stem: p for p in (master.CONTROLLER_FMU3, master.PLANT_FMU3, master.CLOSED_LOOP_FMU3)}
+FMU2 = {p.stem: p for p in (packaged.CONTROLLER, packaged.PLANT, packaged.CLOSED_LOOP)}
+FMU3 = {p.stem: p for p in (packaged.CONTROLLER3, packaged.PLANT3, packaged.CLOSED_LOOP3)}
 GOLDEN = json.loads((Path(__file__).parent / "golden" / "table2_runs.json").read_text())
 MINGW_GCC = "x86_64-w64-mingw32-gcc"
 
 
 @pytest.fixture(scope="module", autouse=True)
-def packaged():
+def fmi3_fmus_are_there():
     missing = [p for p in FMU3.values() if not p.exists()]
     if missing:
         pytest.fail(f"{missing} missing: run `cargo run --release --bin package` first (scripts/test.sh does)")
@@ -33,25 +34,25 @@ def packaged():
 
 def test_every_fmu_is_written_in_both_fmi_versions():
     # The paper's three and every robot packaged (scripts/test.sh packages UR5, Panda and Prism).
-    fmu2 = sorted(p.name for p in master.CONTROLLER_FMU.parent.glob("*.fmu"))
-    assert sorted(p.name for p in master.FMU3_DIR.glob("*.fmu")) == fmu2
+    fmu2 = sorted(p.name for p in packaged.CONTROLLER.parent.glob("*.fmu"))
+    assert sorted(p.name for p in packaged.FMU3_DIR.glob("*.fmu")) == fmu2
     assert {f"{n}.fmu" for n in FMU3} <= set(fmu2)
 
 
-ROBOTS = sorted(p.stem for p in master.FMU3_DIR.glob("*.fmu") if p.stem not in FMU3)
+ROBOTS = sorted(p.stem for p in packaged.FMU3_DIR.glob("*.fmu") if p.stem not in FMU3)
 
 
-@pytest.mark.parametrize("fmu", sorted(master.FMU3_DIR.glob("*.fmu")), ids=lambda p: p.stem)
+@pytest.mark.parametrize("fmu", sorted(packaged.FMU3_DIR.glob("*.fmu")), ids=lambda p: p.stem)
 def test_fmpy_validates_every_fmu3(fmu):
     assert validate_fmu(str(fmu)) == []
     assert read_model_description(str(fmu)).fmiVersion == "3.0"
 
 
-SCALARS_DIR = master.FMU3_DIR / "scalars"
+SCALARS_DIR = packaged.FMU3_DIR / "scalars"
 
 
 def test_every_fmi3_fmu_is_written_without_arrays_too():
-    assert sorted(p.name for p in SCALARS_DIR.glob("*.fmu")) == sorted(p.name for p in master.FMU3_DIR.glob("*.fmu"))
+    assert sorted(p.name for p in SCALARS_DIR.glob("*.fmu")) == sorted(p.name for p in packaged.FMU3_DIR.glob("*.fmu"))
 
 
 @pytest.mark.parametrize("fmu", sorted(SCALARS_DIR.glob("*.fmu")), ids=lambda p: p.stem)
@@ -60,7 +61,7 @@ def test_fmpy_validates_every_fmu3_without_arrays_and_it_is_the_fmi2_interface(f
     # FMI 2.0 names, types, causalities, units and start values, one value reference per element
     # (its position, time first), and a token of its own that tells the library this layout.
     assert validate_fmu(str(fmu)) == []
-    md2, md3 = read_model_description(str(master.CONTROLLER_FMU.parent / fmu.name)), read_model_description(str(fmu))
+    md2, md3 = read_model_description(str(packaged.CONTROLLER.parent / fmu.name)), read_model_description(str(fmu))
     assert md3.fmiVersion == "3.0" and md3.instantiationToken == md2.guid + "+scalars"
     assert not any(v.dimensions for v in md3.modelVariables)
     assert [v.valueReference for v in md3.modelVariables] == list(range(1, len(md3.modelVariables) + 1))
@@ -74,7 +75,7 @@ def test_fmpy_validates_every_fmu3_without_arrays_and_it_is_the_fmi2_interface(f
 
 @pytest.mark.parametrize("model", list(FMU3) + ROBOTS)
 def test_the_fmi3_interface_is_the_fmi2_one_with_arrays(model):
-    fmu2, fmu3 = master.CONTROLLER_FMU.parent / f"{model}.fmu", master.FMU3_DIR / f"{model}.fmu"
+    fmu2, fmu3 = packaged.CONTROLLER.parent / f"{model}.fmu", packaged.FMU3_DIR / f"{model}.fmu"
     md2, md3 = read_model_description(str(fmu2)), read_model_description(str(fmu3))
     assert md3.instantiationToken == md2.guid
     cs = md3.coSimulation
@@ -148,10 +149,10 @@ def test_outputs_depend_on_the_inputs_fmi2_says_and_the_plants_on_none(model):
         assert {"q", "kp", "time"} <= listed, listed
 
 
-@pytest.mark.parametrize("case, law", [(c, law) for c in master.CASES for law in master.LAWS])
+@pytest.mark.parametrize("case, law", [(c, law) for c in packaged.CASES for law in packaged.LAWS])
 def test_table2_through_fmi3_is_bit_identical_to_fmi2(case, law):
-    fault = master.CASES[case]
-    r3 = master.closed_loop(law=law, fault=fault, controller_fmu=master.CONTROLLER_FMU3, plant_fmu=master.PLANT_FMU3)
+    fault = packaged.CASES[case]
+    r3 = master.closed_loop(law=law, fault=fault, controller_fmu=packaged.CONTROLLER3, plant_fmu=packaged.PLANT3)
     series = np.stack([r3.plant["q[1]"], r3.plant["q[2]"], r3.controller["tau[1]"], r3.controller["tau[2]"]])
     golden = GOLDEN[f"case{case}_{law}"]
     assert [float(x) for x in r3.rmse()] == golden["rmse"]
@@ -170,10 +171,10 @@ def test_either_fmu_may_be_fmi3_in_the_master():
     runs = [
         master.simulate(c, p, stop_time=1.0, plant_values={"fault": 2}, record={"plant": ["q[1]", "q[2]"]})
         for c, p in [
-            (master.CONTROLLER_FMU, master.PLANT_FMU),
-            (master.CONTROLLER_FMU3, master.PLANT_FMU),
-            (master.CONTROLLER_FMU, master.PLANT_FMU3),
-            (master.CONTROLLER_FMU3, master.PLANT_FMU3),
+            (packaged.CONTROLLER, packaged.PLANT),
+            (packaged.CONTROLLER3, packaged.PLANT),
+            (packaged.CONTROLLER, packaged.PLANT3),
+            (packaged.CONTROLLER3, packaged.PLANT3),
         ]
     ]
     for r in runs[1:]:
@@ -183,7 +184,7 @@ def test_either_fmu_may_be_fmi3_in_the_master():
 
 def test_parameters_are_set_by_element_through_fmi3():
     # tau_max[2] alone: the array is set whole, tau_max[1] keeps its start value.
-    s = master.Slave(master.CONTROLLER_FMU3, "by-element").initialise({"tau_max[2]": 90.0, "law": 1, "saturate": True})
+    s = master.Slave(packaged.CONTROLLER3, "by-element").initialise({"tau_max[2]": 90.0, "law": 1, "saturate": True})
     try:
         assert s.fmu.getFloat64([s.variables["tau_max[1]"].valueReference], 2) == [150.0, 90.0]
         assert s.fmu.getInt32([s.variables["law"].valueReference]) == [1]
@@ -202,7 +203,7 @@ def test_a_refused_call_raises_and_the_fmu_says_why():
     def log(environment, status, category, message):
         messages.append((status, category.decode(), message.decode()))
 
-    s = master.Slave(master.PLANT_FMU3, "refused", logger=log)
+    s = master.Slave(packaged.PLANT3, "refused", logger=log)
     try:
         with pytest.raises(FMICallException):
             s.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)
@@ -224,16 +225,16 @@ def _output_interval(md):
 
 
 def test_simulate_fmu_runs_the_fmi3_closed_loop_at_its_internal_step_and_equals_fmi2():
-    md = read_model_description(str(master.CLOSED_LOOP_FMU3))
+    md = read_model_description(str(packaged.CLOSED_LOOP3))
     assert float(md.coSimulation.fixedInternalStepSize) == 0.001
-    r3 = simulate_fmu(str(master.CLOSED_LOOP_FMU3), start_values={"plant.fault": 2})
+    r3 = simulate_fmu(str(packaged.CLOSED_LOOP3), start_values={"plant.fault": 2})
     interval = _output_interval(md)
     assert interval == 0.032
     # Every interval is that one, but the last, which ends at the stop time (30 s is 937.5 of them).
     steps = np.diff(r3["time"])
     assert np.allclose(steps[:-1], interval, rtol=0, atol=1e-9) and 0 < steps[-1] <= interval and r3["time"][-1] == 30.0
     assert r3["plant.q"].shape == (len(r3), 2)
-    r2 = simulate_fmu(str(master.CLOSED_LOOP_FMU), start_values={"plant.fault": 2})
+    r2 = simulate_fmu(str(packaged.CLOSED_LOOP), start_values={"plant.fault": 2})
     assert np.array_equal(r3["time"], r2["time"])
     for i in (1, 2):
         assert np.array_equal(r3["plant.q"][:, i - 1], r2[f"plant.q[{i}]"])
@@ -242,9 +243,9 @@ def test_simulate_fmu_runs_the_fmi3_closed_loop_at_its_internal_step_and_equals_
 
 
 def test_simulate_fmu_runs_the_plant_at_its_default_step():
-    md = read_model_description(str(master.PLANT_FMU3))
+    md = read_model_description(str(packaged.PLANT3))
     assert md.coSimulation.fixedInternalStepSize is None
-    r = simulate_fmu(str(master.PLANT_FMU3), start_values={"fault": 2}, stop_time=2.0)
+    r = simulate_fmu(str(packaged.PLANT3), start_values={"fault": 2}, stop_time=2.0)
     # 2 s of 1 ms steps: at most 1000 intervals, so 2 ms.
     assert np.allclose(np.diff(r["time"]), 0.002, rtol=0, atol=1e-12)
     assert np.all(np.isfinite(r["q"]))
@@ -259,7 +260,7 @@ def test_every_fmu3_holds_both_platforms_with_the_fmi2_libraries(model):
     with zipfile.ZipFile(FMU3[model]) as z3, zipfile.ZipFile(FMU2[model]) as z2:
         names = set(z3.namelist())
         assert z3.read(f"binaries/x86_64-linux/{model}.so") == z2.read(f"binaries/linux64/{model}.so")
-        with zipfile.ZipFile(master.FMU3_DIR / "scalars" / f"{model}.fmu") as scalars:
+        with zipfile.ZipFile(packaged.FMU3_DIR / "scalars" / f"{model}.fmu") as scalars:
             assert sorted(scalars.namelist()) == sorted(names)
             for name in names - {"modelDescription.xml"} - {n for n in names if n.startswith("documentation/")}:
                 assert scalars.read(name) == z3.read(name), f"{model}: {name} differs without arrays"
@@ -284,7 +285,7 @@ def test_a_robot_plant_runs_alike_in_both_versions(robot):
     # The FMI 3.0 instance reads its arm from its resources folder, as the FMI 2.0 one does.
     from fmpy import simulate_fmu
 
-    fmu2, fmu3 = master.CONTROLLER_FMU.parent / f"{robot}.fmu", master.FMU3_DIR / f"{robot}.fmu"
+    fmu2, fmu3 = packaged.CONTROLLER.parent / f"{robot}.fmu", packaged.FMU3_DIR / f"{robot}.fmu"
     runs = [
         simulate_fmu(str(f), stop_time=0.2, step_size=1e-3, output_interval=1e-3, start_values={"payload.mass": 2.0})
         for f in (fmu2, fmu3)

@@ -13,7 +13,10 @@ from fmpy.validation import validate_fmu
 
 import arm_reference as arm
 from ftc import master
-from ftc.master import CLOSED_LOOP_FMU, CONTROLLER_FMU, PLANT_FMU, Slave
+from ftc.master import Slave
+from packaged import CLOSED_LOOP as CLOSED_LOOP_FMU
+from packaged import CONTROLLER as CONTROLLER_FMU
+from packaged import PLANT as PLANT_FMU
 
 BOTH = [CONTROLLER_FMU, PLANT_FMU, CLOSED_LOOP_FMU]
 

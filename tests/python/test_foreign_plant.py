@@ -17,6 +17,7 @@ from fmpy import read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
+import packaged
 from ftc import master
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -50,7 +51,7 @@ def plant_fmu(tmp_path_factory):
 
 def paper_nominal_model() -> dict:
     """ArmController's own start values of m1 ... g: the paper's arm."""
-    starts = {v.name: v.start for v in read_model_description(str(master.CONTROLLER_FMU)).modelVariables}
+    starts = {v.name: v.start for v in read_model_description(str(packaged.CONTROLLER)).modelVariables}
     return {name: float(starts[name]) for name in example.MODEL_PARAMETERS}
 
 
@@ -82,7 +83,7 @@ def test_the_plant_has_arm_plants_conventions(plant_fmu, start, step):
     out = RECORD["plant"]
     ours = simulate_fmu(str(plant_fmu), stop_time=0.5, output_interval=step, output=out, start_values=start)
     rust = simulate_fmu(
-        str(master.PLANT_FMU),
+        str(packaged.PLANT),
         stop_time=0.5,
         output_interval=step,
         output=out,
@@ -138,9 +139,9 @@ def test_the_bounds_catch_a_paper_nominal_model_and_crossed_wiring(plant_fmu, ca
 
 def test_a_name_map_onto_other_names_wires_the_same_loop():
     """ArmPlant's q_true[i] equal its q[i] without sensor noise: mapped onto them, the loop is the same."""
-    plain = master.simulate(master.CONTROLLER_FMU, master.PLANT_FMU, stop_time=0.5)
+    plain = master.simulate(packaged.CONTROLLER, packaged.PLANT, stop_time=0.5)
     mapped = master.simulate(
-        master.CONTROLLER_FMU, master.PLANT_FMU, stop_time=0.5, names={"q": "q_true[{i}]", "tau": ["tau[1]", "tau[2]"]}
+        packaged.CONTROLLER, packaged.PLANT, stop_time=0.5, names={"q": "q_true[{i}]", "tau": ["tau[1]", "tau[2]"]}
     )
     assert mapped.q_names == ("q_true[1]", "q_true[2]") and plain.q_names == ("q[1]", "q[2]")
     for i in (1, 2):
@@ -168,7 +169,7 @@ def test_a_name_map_onto_other_names_wires_the_same_loop():
 )
 def test_a_bad_name_map_is_a_clear_value_error(plant_fmu, kwargs, expected):
     with pytest.raises(ValueError) as e:
-        master.simulate(master.CONTROLLER_FMU, plant_fmu, stop_time=0.01, **kwargs)
+        master.simulate(packaged.CONTROLLER, plant_fmu, stop_time=0.01, **kwargs)
     for text in expected:
         assert text in str(e.value), str(e.value)
 
@@ -185,4 +186,4 @@ def test_a_bad_name_map_is_a_clear_value_error(plant_fmu, kwargs, expected):
 )
 def test_mismatched_joint_counts_are_a_value_error(plant_fmu, kwargs):
     with pytest.raises(ValueError, match=r"joint"):
-        master.simulate(master.CONTROLLER_FMU, plant_fmu, stop_time=0.01, **kwargs)
+        master.simulate(packaged.CONTROLLER, plant_fmu, stop_time=0.01, **kwargs)

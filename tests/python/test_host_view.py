@@ -11,7 +11,10 @@ from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 from fmpy.logging import addLoggerProxy
 
 from ftc import master
-from ftc.master import CLOSED_LOOP_FMU, CONTROLLER_FMU, PLANT_FMU, Slave
+from ftc.master import Slave
+from packaged import CLOSED_LOOP as CLOSED_LOOP_FMU
+from packaged import CONTROLLER as CONTROLLER_FMU
+from packaged import PLANT as PLANT_FMU
 
 # The 34 functions of FMI 2.0 co-simulation (fmi2FunctionTypes.h without the ME-only ones).
 FMI2_CS_FUNCTIONS = {

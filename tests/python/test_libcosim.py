@@ -8,6 +8,7 @@ from libcosimpy.CosimObserver import CosimObserver
 from libcosimpy.CosimSlave import CosimLocalSlave
 
 import arm_reference as arm
+import packaged
 from ftc import libcosim, master
 
 
@@ -23,12 +24,12 @@ def run_alone(fmu, names, stop=1.0, h=1e-3):
 
 def test_plant_alone_under_libcosim_falls_under_gravity():
     # With no torque the arm swings down from q = 0 (horizontal): joint 1 accelerates negative.
-    values = run_alone(master.PLANT_FMU, ["q[1]", "qdot[1]"], stop=0.2)
+    values = run_alone(packaged.PLANT, ["q[1]", "qdot[1]"], stop=0.2)
     assert values["q[1]"] < -0.01 and values["qdot[1]"] < -0.1
 
 
 def test_controller_alone_under_libcosim_reports_the_reference():
-    values = run_alone(master.CONTROLLER_FMU, ["q_des[1]", "q_des[2]"], stop=1.0)
+    values = run_alone(packaged.CONTROLLER, ["q_des[1]", "q_des[2]"], stop=1.0)
     xd = arm.desired(1.0)[0]
     assert np.allclose([values["q_des[1]"], values["q_des[2]"]], xd, atol=1e-12)
 

@@ -5,7 +5,9 @@ import pytest
 from scipy.integrate import solve_ivp
 
 import arm_reference as arm
-from ftc.master import FAULTS, PLANT_FMU, Slave
+from ftc.master import Slave
+from packaged import FAULTS
+from packaged import PLANT as PLANT_FMU
 
 pytestmark = pytest.mark.slow  # an oracle over seconds of simulation (`-m "not slow"` skips it)
 

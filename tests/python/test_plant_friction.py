@@ -19,8 +19,8 @@ import pinocchio
 import pytest
 from scipy.linalg import expm
 
-from ftc import robots
 from ftc.master import Slave
+from ftc.studies import robots
 from test_robot_plant_oracle import DAMPED_ARMS, start_value
 
 H = 1e-3
@@ -28,9 +28,9 @@ H = 1e-3
 
 @pytest.fixture(scope="module")
 def arms(robot_fmus):
-    for arm in DAMPED_ARMS.values():
-        if not arm.plant.exists():
-            robots.package(arm)
+    missing = [a for a in DAMPED_ARMS.values() if not a.plant.exists()]
+    if missing:
+        pytest.fail("not packaged: run " + " and ".join(f"`{robots.packaging_command(a)}`" for a in missing))
     return DAMPED_ARMS
 
 

@@ -6,14 +6,17 @@ included; stepped coarsely it regulates; its Loop SSP runs its case-2 set in lib
 import numpy as np
 import pytest
 
-from ftc import robots, ssp
-from ftc.master import FMU3_DIR, Slave
+import packaged
+from ftc import ssp
+from ftc.master import Slave
+from ftc.studies import robots
+from packaged import FMU3_DIR
 
 STOP, FAULT = 2.0, 1.0
 
 
 def closed_loop_fmu(arm, fmi3=False):
-    return (FMU3_DIR if fmi3 else robots.FMU_DIR) / f"{arm.name}ClosedLoop.fmu"
+    return (FMU3_DIR if fmi3 else packaged.FMU_DIR) / f"{arm.name}ClosedLoop.fmu"
 
 
 def run_closed_loop(arm, law, case, fmi3=False, h=1e-3, stop=STOP, reference=None):
@@ -21,7 +24,7 @@ def run_closed_loop(arm, law, case, fmi3=False, h=1e-3, stop=STOP, reference=Non
     step; the plant's true q and the controller's q_des after each step."""
     reference = reference or arm.reference
     n = arm.n
-    values = {"controller.law": robots.master.LAWS[law], "controller.reference": 2}
+    values = {"controller.law": packaged.LAWS[law], "controller.reference": 2}
     values.update({f"plant.{k}": v for k, v in robots.plant_values(arm, case, FAULT).items()})
     reference_names = [f"controller.{p}[{i}]" for p in ("q_ref", "qdot_ref", "qddot_ref") for i in range(1, n + 1)]
     q_true = [f"plant.q_true[{i}]" for i in range(1, n + 1)]
@@ -88,11 +91,11 @@ def test_stepped_coarsely_the_closed_loop_reaches_a_set_point(ur5):
 
 
 def test_the_loop_ssp_holds_both_fmus_and_runs_its_case_2_in_libcosim(ur5):
-    archive = ssp.SSP_DIR / f"{ur5.name}Loop.ssp"
+    archive = packaged.SSP_DIR / f"{ur5.name}Loop.ssp"
     system = ssp.read_system(archive)
     assert sorted(system.components) == ["controller", "plant"]
     assert ssp.load_parameter_set(archive, "case2") == {"plant.fault": 2}
-    per_set = ssp.SSP_DIR / f"{ur5.name}Loop_case2_jacobi.ssp"
+    per_set = packaged.SSP_DIR / f"{ur5.name}Loop_case2_jacobi.ssp"
     n = ur5.n
     out = [f"plant.q[{i}]" for i in range(1, n + 1)] + [f"controller.q_des[{i}]" for i in range(1, n + 1)]
     result = ssp.simulate_libcosim(per_set, stop_time=1.0, output=out)

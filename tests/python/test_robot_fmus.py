@@ -15,7 +15,8 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
 
-from ftc.master import FMU_DIR, Slave
+from ftc.master import Slave
+from packaged import FMU_DIR
 
 ROOT = Path(__file__).resolve().parents[2]
 URDF_DIR = ROOT / "tests" / "urdf"
@@ -71,14 +72,19 @@ def test_the_interface_has_the_arms_joints_with_the_urdfs_limits(robot_fmus, key
         assert "payload.mass" in v
 
 
+def prebuilt(path: Path, command: str) -> Path:
+    """A tool scripts/test.sh builds before pytest; a test never builds it, it says how."""
+    if not path.is_file():
+        pytest.fail(f"{path} is not built: run `{command}` (scripts/test.sh does)")
+    return path
+
+
 def package(urdf: Path, name: str, tip=None):
+    """The release packager on a URDF (slow tier: the fast one runs no packager)."""
     for suffix in ("Controller", "Plant"):
         (FMU_DIR / f"{name}{suffix}.fmu").unlink(missing_ok=True)
-    # The packager scripts/test.sh built: `cargo run` here could rebuild it after another test's
-    # `cargo build --example` changed the feature set (a minute for nothing).
-    binary = ROOT / "target" / "release" / "package"
-    cmd = [str(binary)] if binary.exists() else ["cargo", "run", "--release", "--quiet", "--bin", "package", "--"]
-    cmd += ["--urdf", str(urdf), "--name", name]
+    binary = prebuilt(ROOT / "target" / "release" / "package", "cargo build --release --bin package")
+    cmd = [str(binary), "--urdf", str(urdf), "--name", name]
     return subprocess.run(cmd + (["--tip", tip] if tip else []), cwd=ROOT, capture_output=True, text=True)
 
 
@@ -93,6 +99,7 @@ BAD = {
 }
 
 
+@pytest.mark.slow  # runs the packager
 @pytest.mark.parametrize("case", BAD)
 def test_the_packager_refuses_a_bad_urdf_naming_file_element_and_why(robot_fmus, case):
     element, why = BAD[case]
@@ -102,6 +109,7 @@ def test_the_packager_refuses_a_bad_urdf_naming_file_element_and_why(robot_fmus,
     assert not (FMU_DIR / "BadController.fmu").exists() and not (FMU_DIR / "BadPlant.fmu").exists()
 
 
+@pytest.mark.slow  # runs the packager
 def test_the_panda_without_a_tip_is_ambiguous_and_the_packager_lists_both_fingers(robot_fmus):
     out = package(robot_fmus["panda"].urdf_path, "PandaNoTip")
     assert out.returncode != 0
@@ -112,10 +120,7 @@ def test_the_panda_without_a_tip_is_ambiguous_and_the_packager_lists_both_finger
 
 @pytest.fixture(scope="module")
 def chain_tool():
-    subprocess.run(
-        ["cargo", "build", "--release", "--example", "chain_dynamics"], cwd=ROOT, check=True, capture_output=True
-    )
-    return CHAIN_TOOL
+    return prebuilt(CHAIN_TOOL, "cargo build --release --example chain_dynamics")
 
 
 PITFALLS = sorted(p.stem for p in (URDF_DIR / "pitfalls").glob("*.urdf"))
@@ -145,11 +150,11 @@ def test_a_urdf_pitfall_gives_pinocchios_mass_matrix_and_bias(chain_tool, case):
 
 def test_a_prismatic_joint_has_linear_units(robot_fmus):
     """PrismPlant.fmu of tests/urdf/pitfalls/prismatic.urdf (scripts/test.sh packages it beside the
-    arms; packaged here when missing)."""
+    arms)."""
     fmu = FMU_DIR / "PrismPlant.fmu"
     if not fmu.exists():
-        out = package(URDF_DIR / "pitfalls" / "prismatic.urdf", "Prism")
-        assert out.returncode == 0, out.stderr
+        urdf = URDF_DIR / "pitfalls" / "prismatic.urdf"
+        pytest.fail(f"{fmu} missing: run `cargo run --release --bin package -- --urdf {urdf} --name Prism`")
     v = {x.name: x for x in read_model_description(str(fmu)).modelVariables}
     assert (v["q[1]"].unit, v["tau[1]"].unit) == ("rad", "N.m")
     assert (v["q[2]"].unit, v["tau[2]"].unit, v["qdot[2]"].unit, v["friction.viscous[2]"].unit) == (

@@ -7,7 +7,7 @@ stays bounded."""
 import numpy as np
 import pytest
 
-from ftc import robots
+from ftc.studies import robots
 
 STOP, FAULT = 6.0, 2.0
 

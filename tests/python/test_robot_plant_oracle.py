@@ -24,15 +24,15 @@ import pytest
 from fmpy import read_model_description
 from scipy.integrate import solve_ivp
 
-from ftc import robots
 from ftc.master import Slave
+from ftc.studies import robots
 
 pytestmark = pytest.mark.slow  # an oracle over seconds of simulation (`-m "not slow"` skips it)
 
 H = 1e-3
 W, ZETA = 10.0, 0.7
 
-# The damped arms of issue 17 as `ftc.robots` describes arms (packaged with the
+# The damped arms of issue 17 as `ftc.studies.robots` describes arms (packaged with the
 # defaults: `package --urdf FILE --name NAME`; scripts/test.sh packages them).
 DAMPED_ARMS = {
     "xarm7": robots.Arm(
@@ -44,9 +44,9 @@ DAMPED_ARMS = {
 
 @pytest.fixture(scope="session")
 def arms(robot_fmus):
-    for arm in DAMPED_ARMS.values():
-        if not arm.plant.exists():
-            robots.package(arm)
+    missing = [a for a in DAMPED_ARMS.values() if not a.plant.exists()]
+    if missing:
+        pytest.fail("not packaged: run " + " and ".join(f"`{robots.packaging_command(a)}`" for a in missing))
     return {**robot_fmus, **DAMPED_ARMS}
 
 

@@ -5,8 +5,12 @@ import pytest
 from fmpy import simulate_fmu
 
 import arm_reference as arm
-from ftc import master, tuning
-from ftc.master import CONTROLLER_FMU, PLANT_FMU, Slave
+import packaged
+from ftc import master
+from ftc.master import Slave
+from ftc.studies import tuning
+from packaged import CONTROLLER as CONTROLLER_FMU
+from packaged import PLANT as PLANT_FMU
 
 N = 30_000
 
@@ -164,7 +168,7 @@ def test_presets_meet_their_accuracy_and_noise_targets(preset, paper_reference):
     assert noise / paper_reference[1] <= n_max, noise / paper_reference[1]
 
 
-@pytest.mark.parametrize("preset", master.PRESETS)
+@pytest.mark.parametrize("preset", packaged.PRESETS)
 def test_no_preset_diverges_under_payload_or_delay(preset):
     for plant, delay in (({**tuning.noisy(1), "m2": 1.95}, 0), (tuning.noisy(1), 1)):
         rmse, noise = tuning.run(preset, "Proposed", plant, delay)

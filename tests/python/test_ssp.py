@@ -15,12 +15,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+import packaged
 from ftc import master, ssp
 
-SSP = ssp.SSP
+SSP = packaged.SSP
 NS = ssp.NS
 OMS_NS = "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"
-PRESETS = sorted(p.stem for p in master.PRESETS_DIR.glob("*.ssv"))
+PRESETS = sorted(packaged.PRESETS)
 SETS = ["case1", "case2", "case2_jacobi", *(f"preset_{p}" for p in PRESETS)]
 CONNECTIONS = {
     ("plant", "q[1]", "controller", "q[1]"),
@@ -60,7 +61,7 @@ def test_archive_holds_both_fmus_the_ssd_and_every_parameter_set():
     with zipfile.ZipFile(SSP) as z:
         names = z.namelist()
         assert names[0] == "SystemStructure.ssd"
-        for fmu in (master.CONTROLLER_FMU, master.PLANT_FMU):
+        for fmu in (packaged.CONTROLLER, packaged.PLANT):
             assert z.read(f"resources/{fmu.name}") == fmu.read_bytes(), "the FMUs package wrote"
         assert sorted(n for n in names if n.endswith(".ssv")) == sorted(f"resources/{s}.ssv" for s in SETS)
         # Reproducible: fixed timestamps, as in the FMUs.
@@ -148,7 +149,7 @@ def test_each_set_has_an_archive_binding_it_to_the_components_by_plain_names(nam
     components = sorted({k.partition(".")[0] for k in unbound})
     with zipfile.ZipFile(path) as z, zipfile.ZipFile(SSP) as main:
         assert z.namelist()[0] == "SystemStructure.ssd"
-        for fmu in (master.CONTROLLER_FMU, master.PLANT_FMU):
+        for fmu in (packaged.CONTROLLER, packaged.PLANT):
             assert z.read(f"resources/{fmu.name}") == fmu.read_bytes()
         sets = sorted(n for n in z.namelist() if n.endswith(".ssv"))
         assert sets == [f"resources/{name}/{c}.ssv" for c in components], "the set only, one file per component"

@@ -16,20 +16,20 @@ import sys
 import pyarrow.parquet as pq
 import pytest
 
-from ftc import master
+import packaged
 from ftc.sweep import worker
 from ftc.sweep.metrics import PER_JOINT, metric_columns
 from ftc.sweep.runs import fault_onset
 from ftc.sweep.spec import load_spec
 from ftc.sweep.variables import catalogue
 
-ROOT = master.ROOT
+ROOT = packaged.CHECKOUT
 SWEEP = [sys.executable, "-m", "ftc.sweep"]
-UR5 = master.FMU_DIR / "UR5ClosedLoop.fmu"
+UR5 = packaged.FMU_DIR / "UR5ClosedLoop.fmu"
 PACKAGE = "cargo run --release --bin package -- --urdf FILE --name"
 
 pytestmark = pytest.mark.skipif(
-    not all((master.FMU_DIR / f"UR5{r}.fmu").is_file() for r in ("ClosedLoop", "Controller", "Plant")),
+    not all((packaged.FMU_DIR / f"UR5{r}.fmu").is_file() for r in ("ClosedLoop", "Controller", "Plant")),
     reason="the UR5's FMUs are not packaged in target/fmu",
 )
 
@@ -117,7 +117,7 @@ def test_the_ur5_closed_loop_equals_its_two_fmu_loop_in_every_metric_of_every_jo
     spec = load_spec(spec_file(tmp_path, SMALL))
     assert spec.joints == 6 and len(spec.runs) == 12
     rows = run_here(spec)
-    for law in master.LAWS.values():
+    for law in packaged.LAWS.values():
         for fault in (0, 2):
             closed, two = rows[("closed loop", law, fault)], rows[("two FMUs", law, fault)]
             assert closed["status"] == two["status"] == "OK", (closed, two)
@@ -129,7 +129,7 @@ def test_the_ur5_closed_loop_equals_its_two_fmu_loop_in_every_metric_of_every_jo
                     assert math.isclose(closed[c], two[c], rel_tol=1e-9, abs_tol=1e-15), (law, fault, c)
             assert closed["rmse[2]"] > 1e-5, "the step and the payload move the shoulder"
     # The fault shows on the joint it hits.
-    for law in master.LAWS.values():
+    for law in packaged.LAWS.values():
         assert rows[("closed loop", law, 2)]["rmse[2]"] != pytest.approx(rows[("closed loop", law, 0)]["rmse[2]"], 0.01)
     # Recovery counts from the fault's onset at 0.8 s: CTC never gets back under 1 mrad.
     assert rows[("closed loop", 1, 2)]["recovery_time"] == pytest.approx(2.0 - 0.8)
@@ -161,10 +161,10 @@ fixed = { "controller.q_ref[2]" = -0.1, "controller.qdot_ref[3]" = 0.05, "plant.
 
 def test_a_missing_robot_is_refused_at_its_key_with_the_packaging_command(tmp_path):
     why = refused(tmp_path, 'robot = "Nope"\n[grid]\n"controller.law" = ["CTC", "Proposed"]\n')
-    assert why.startswith(f"robot: {master.FMU_DIR / 'NopeClosedLoop.fmu'} is missing"), why
+    assert why.startswith(f"robot: {packaged.FMU_DIR / 'NopeClosedLoop.fmu'} is missing"), why
     assert f"`{PACKAGE} Nope`" in why and "UR5" in why, why
     why = refused(tmp_path, 'robot = "Nope"\nfmu = "two_fmus"\n')
-    assert why.startswith(f"robot: {master.FMU_DIR / 'NopeController.fmu'} is missing"), why
+    assert why.startswith(f"robot: {packaged.FMU_DIR / 'NopeController.fmu'} is missing"), why
     assert f"`{PACKAGE} Nope`" in why, why
 
 
@@ -230,7 +230,7 @@ def test_a_small_ur5_sweep_writes_six_joint_rows_summary_and_plots(tmp_path):
     assert set(t["status"]) == {"OK"} and set(t["fmu"]) == {"closed_loop", "two_fmus"}
     assert all(math.isfinite(t[f"rmse[{j}]"][i]) for j in range(1, 7) for i in range(12))
     by = {(t["scenario"][i], t["law"][i], t["plant.fault"][i]): i for i in range(12)}
-    for law in master.LAWS:
+    for law in packaged.LAWS:
         closed, two = by[("closed loop", law, 0)], by[("two FMUs", law, 0)]
         for c in metric_columns(6):
             if c != "diverged":

@@ -1,7 +1,7 @@
 """Scenario sweeps (ftc.sweep) on real Dask clusters: a small sweep through scripts/sweep.sh,
 Ctrl-C and a killed process with --resume, --resume over damaged parts, a worker killed by its
 pid, a `dask scheduler` with two `dask worker` processes on 127.0.0.1 (one of them killed
-mid-sweep), an unanswering scheduler, and sweeps/tuning.toml against tuning.py's own loop. Every
+mid-sweep), an unanswering scheduler, and sweeps/tuning.toml against ftc.studies.tuning's own loop. Every
 process a test starts is ended by the test, by its pid, when the test fails too. The spec's
 checks are in test_sweep_specs.py (no cluster)."""
 
@@ -23,13 +23,14 @@ import numpy as np
 import pyarrow.parquet as pq
 import pytest
 
-from ftc import master, tuning
+import packaged
+from ftc.studies import tuning
 from ftc.sweep.client import run_sweep
 from ftc.sweep.metrics import metric_columns
 from ftc.sweep.spec import load_spec
-from ftc.sweep.variables import LAW_NAMES
+from ftc.sweep.variables import catalogue, law_names
 
-ROOT = master.ROOT
+ROOT = packaged.CHECKOUT
 PYTHON = sys.executable
 SWEEP = [PYTHON, "-m", "ftc.sweep"]
 DASK = str(Path(sys.executable).with_name("dask"))
@@ -177,7 +178,7 @@ fixed = { "controller.observer_form" = 2, "controller.omega_o" = 2500.0 }
         "scenario",
     } <= set(t)
     by = {(t["scenario"][i], t["law"][i], t["plant.m2"][i]): i for i in range(12)}
-    for law in master.LAWS:
+    for law in packaged.LAWS:
         closed, two = by[("closed loop", law, 1.3)], by[("two FMUs", law, 1.3)]
         assert t["status"][closed] == t["status"][two] == "OK"
         # The closed loop's monitor against the two-FMU loop's samples: the same metrics.
@@ -195,7 +196,7 @@ fixed = { "controller.observer_form" = 2, "controller.omega_o" = 2500.0 }
         assert "forward-Euler stability limit" in t["message"][refused]
         assert math.isnan(t["rmse"][refused]) and t["diverged"][refused] is None
     # The paper's ordering; after the abrupt fault at 10 s CTC-ESO gets back under 1 mrad, CTC never.
-    closed = {law: by[("closed loop", law, 1.3)] for law in master.LAWS}
+    closed = {law: by[("closed loop", law, 1.3)] for law in packaged.LAWS}
     assert t["rmse"][closed["CTC"]] > t["rmse"][closed["CTC_ESO"]] > t["rmse"][closed["Proposed"]]
     assert t["recovery_time"][closed["Proposed"]] == 0.0, "the proposed law never leaves 1 mrad"
     assert 0 < t["recovery_time"][closed["CTC_ESO"]] < 5.0
@@ -552,7 +553,7 @@ def test_the_tuning_spec_reproduces_the_tuning_studys_rows(tmp_path):
         plant = {
             k.removeprefix("plant."): v for k, v in r.settings.items() if k.startswith("plant.") and k != "plant.fault"
         }
-        law = LAW_NAMES[r.settings["controller.law"]]
+        law = law_names(catalogue(r.fmu, spec.fmus))[r.settings["controller.law"]]
         expected = tuning.run(r.preset, law, plant, r.delay)
         if r.fmu == "two_fmus":
             assert got[r.run_id] == expected, (r.scenario, r.preset, law)  # the same loop, the same numbers

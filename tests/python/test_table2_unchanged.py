@@ -9,14 +9,15 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+import packaged
 from ftc import master
 
 GOLDEN = json.loads((Path(__file__).parent / "golden" / "table2_runs.json").read_text())
 
 
-@pytest.mark.parametrize("case, law", [(c, law) for c in master.CASES for law in master.LAWS])
+@pytest.mark.parametrize("case, law", [(c, law) for c in packaged.CASES for law in packaged.LAWS])
 def test_default_run_is_bit_identical_to_the_recorded_one(case, law):
-    r = master.closed_loop(law=law, fault=master.CASES[case])
+    r = master.closed_loop(law=law, fault=packaged.CASES[case])
     series = np.stack([r.plant["q[1]"], r.plant["q[2]"], r.controller["tau[1]"], r.controller["tau[2]"]])
     golden = GOLDEN[f"case{case}_{law}"]
     assert [float(x) for x in r.rmse()] == golden["rmse"]

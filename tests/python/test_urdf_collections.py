@@ -1,20 +1,24 @@
 """Every URDF a user is likely to have (issue 17), through the packager and against pinocchio, with
-ftc.survey (python/ftc/survey.py): all 69 files of example-robot-data and the robots among pybullet's
+ftc.studies.survey (python/ftc/studies/survey.py): all 69 files of example-robot-data and the robots among pybullet's
 pybullet_data. For each file, the packager's defaults and every maximal serial chain from the root
 (one per leaf) and the arm chains of robots on torsos and bases (survey.ARMS, with --base
 and --tip): a chain the packager takes has pinocchio's M(q) and bias (the joints off it locked at
 zero) within 1e-10; a chain it refuses is refused for a reason checked true on the file. Arms
 from a torso and from another collection track a reference through their packaged FMUs within
 1e-3 rad with the URDF's damping; where that damping acts faster than the sample period the
-packager says so; an FMU of another URDF under the same name is not overwritten."""
+packager says so; an FMU of another URDF under the same name is not overwritten.
+
+Every test here but the count of the collections runs the release packager (and the chain tool) of
+scripts/test.sh's build, whole collections among them: the slow tier. A tool not built fails the
+test with the command that builds it; no test builds one."""
 
 import subprocess
 from pathlib import Path
 
 import pytest
 
-from ftc import survey
-from ftc.master import ROOT
+from ftc.studies import survey
+from packaged import CHECKOUT as ROOT
 
 ERD_FOLDER, ERD_FILES = survey.collection("example-robot-data")
 PYBULLET_FOLDER, PYBULLET_FILES = survey.collection("pybullet_data")
@@ -22,7 +26,10 @@ PYBULLET_FOLDER, PYBULLET_FILES = survey.collection("pybullet_data")
 
 @pytest.fixture(scope="module")
 def tools():
-    survey.build()
+    try:
+        survey.require_tools()
+    except RuntimeError as e:
+        pytest.fail(str(e))
 
 
 def every_chain_is_packaged_right_or_refused_truly(folder: Path, file: str):
@@ -44,11 +51,13 @@ def every_chain_is_packaged_right_or_refused_truly(folder: Path, file: str):
         print(f"{file} {c.label}: {'packages' if c.packaged else 'refused (' + c.reason + ')'}")
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("file", ERD_FILES)
 def test_example_robot_data_chains_package_with_pinocchios_dynamics_or_are_refused_truly(tools, file):
     every_chain_is_packaged_right_or_refused_truly(ERD_FOLDER, file)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("file", PYBULLET_FILES)
 def test_pybullet_data_chains_package_with_pinocchios_dynamics_or_are_refused_truly(tools, file):
     every_chain_is_packaged_right_or_refused_truly(PYBULLET_FOLDER, file)
@@ -81,6 +90,7 @@ TRACKED = {
 }
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("arm", TRACKED.values(), ids=TRACKED.keys())
 def test_arms_on_torsos_and_from_pybullet_track_with_the_urdf_damping_and_the_papers_gains(tools, arm):
     folder, file, base, tip = arm
@@ -106,6 +116,7 @@ STIFF = {
 }
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("case", STIFF)
 def test_damping_faster_than_the_sample_period_is_noted_and_the_chain_tracks_without_it(tools, case):
     """TIAGo's wrist and the xArm 6 carry a URDF damping of 1 N.m.s/rad on links of a few 1e-4
@@ -124,6 +135,7 @@ def test_damping_faster_than_the_sample_period_is_noted_and_the_chain_tracks_wit
     assert c.dynamics <= survey.RELATIVE and rmse <= survey.TRACKING_LIMIT, (c.dynamics, rmse)
 
 
+@pytest.mark.slow
 def test_an_fmu_of_another_urdf_under_the_same_name_is_not_overwritten(tools):
     urdfs = ERD_FOLDER / "ur_description" / "urdf"
     name = "SurveyUr5"
@@ -151,6 +163,7 @@ def test_an_fmu_of_another_urdf_under_the_same_name_is_not_overwritten(tools):
             f.unlink(missing_ok=True)
 
 
+@pytest.mark.slow
 def test_check_writes_nothing_and_says_what_chain_it_found(tools):
     out = survey.package(
         ERD_FOLDER / "tiago_description" / "robots" / "tiago.urdf", "torso_lift_link", "arm_tool_link", name="NoSuchFmu"
@@ -159,5 +172,5 @@ def test_check_writes_nothing_and_says_what_chain_it_found(tools):
     assert "chain torso_lift_link to arm_tool_link, 7 joints" in out.stdout, out.stdout
     assert "note: held at zero above the base torso_lift_link: torso_lift_joint" in out.stdout, out.stdout
     assert not list((ROOT / "target").glob("fmu*/**/NoSuchFmu*.fmu"))
-    usage = subprocess.run([str(survey.PACKAGER), "--check"], capture_output=True, text=True)
+    usage = subprocess.run([str(survey.tool("package")), "--check"], capture_output=True, text=True)
     assert usage.returncode != 0 and "go with --urdf FILE" in usage.stderr, usage.stderr

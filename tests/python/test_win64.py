@@ -35,8 +35,12 @@ import numpy as np
 import pytest
 from fmpy import read_model_description, simulate_fmu
 
+import packaged
 from ftc import master
-from ftc.master import CLOSED_LOOP_FMU, CONTROLLER_FMU, PLANT_FMU, ROOT
+from packaged import CHECKOUT as ROOT
+from packaged import CLOSED_LOOP as CLOSED_LOOP_FMU
+from packaged import CONTROLLER as CONTROLLER_FMU
+from packaged import PLANT as PLANT_FMU
 
 FMUS = [CONTROLLER_FMU, PLANT_FMU, CLOSED_LOOP_FMU]
 WINE_DIR = ROOT / "tests" / "python" / "wine"
@@ -211,14 +215,14 @@ def test_fmi3_entry_points_of_the_dll_under_wine_match_x86_64_linux(wine, tmp_pa
     """fmpy's remoting serves FMI 2.0 only: the FMI 3.0 closed loop, through the abrupt fault
     (moved to 1 s), runs in fmi3_host.exe under wine on the x86_64-windows library of the FMI 3.0
     FMUs and is compared with the same loop through python/ftc_master.py on x86_64-linux."""
-    with zipfile.ZipFile(master.CONTROLLER_FMU3) as z:
+    with zipfile.ZipFile(packaged.CONTROLLER3) as z:
         name = "binaries/x86_64-windows/ArmController.dll"
         if name not in z.namelist():
-            unavailable(f"{master.CONTROLLER_FMU3.name} has no {name}: `package` skipped win64 and said why")
+            unavailable(f"{packaged.CONTROLLER3.name} has no {name}: `package` skipped win64 and said why")
         dll = z.extract(name, tmp_path)
     host = tmp_path / "fmi3_host.exe"
     subprocess.run([MINGW_GCC, "-O2", "-static", "-o", host, WINE_DIR / "fmi3_host.c"], check=True, capture_output=True)
-    c, p = master.Interface(master.CONTROLLER_FMU3), master.Interface(master.PLANT_FMU3)
+    c, p = master.Interface(packaged.CONTROLLER3), master.Interface(packaged.PLANT3)
     vr = lambda i, n: str(i.variables[n].valueReference)  # noqa: E731 (an array's, by its first element)
     steps, h = 2000, 1e-3
     windows_path = lambda path: "Z:" + str(path).replace("/", "\\")  # noqa: E731 (wine's Z: is /)
@@ -247,8 +251,8 @@ def test_fmi3_entry_points_of_the_dll_under_wine_match_x86_64_linux(wine, tmp_pa
     windows = np.array([[float.fromhex(x) for x in line.split()] for line in proc.stdout.splitlines() if line.strip()])
     assert windows.shape == (steps + 1, 4)
     run = master.simulate(
-        master.CONTROLLER_FMU3,
-        master.PLANT_FMU3,
+        packaged.CONTROLLER3,
+        packaged.PLANT3,
         stop_time=steps * h,
         h=h,
         plant_values={"fault": 2, "abrupt.Tf[1]": 1.0, "abrupt.Tf[2]": 1.0},

@@ -22,11 +22,11 @@ from pathlib import Path
 
 from ftc.sweep import worker
 from ftc.sweep.metrics import metric_columns
-from ftc.sweep.parts import RESULTS, Parts, scan, set_aside
+from ftc.sweep.parts import Parts, default_folder, scan, set_aside
 from ftc.sweep.progress import Progress
 from ftc.sweep.runs import Run, column_value
 from ftc.sweep.spec import Spec
-from ftc.sweep.variables import LAW_NAMES, catalogue
+from ftc.sweep.variables import catalogue, law_names
 
 
 class SweepError(RuntimeError):
@@ -164,13 +164,14 @@ def file_sha(path: Path) -> str:
 
 def full_row(run: Run, spec: Spec, result: dict) -> dict:
     """The row of runs.parquet: the run's identity and varied values, the worker's metrics and status."""
-    law = run.settings.get("controller.law", 3)
+    variables = catalogue(run.fmu, spec.fmus)
+    law = run.settings.get("controller.law", variables["controller.law"].start)
     row = {
         "run_id": run.run_id,
         "index": run.index,
         "scenario": run.scenario,
         "fmu": run.fmu,
-        "law": LAW_NAMES.get(law, str(run.settings.get("controller.law"))),
+        "law": law_names(variables).get(law, str(law)),
         "preset": run.preset or "",
     }
     for n in spec.varied:
@@ -237,7 +238,7 @@ def run_sweep(
     from distributed import as_completed
     from distributed.scheduler import KilledWorker
 
-    out = Path(out or RESULTS / spec.name)
+    out = Path(out or default_folder(spec.name))
     check_out(out, resume, overwrite)
     if scheduler is not None:
         probe(scheduler, connect_timeout)  # before anything is written

@@ -6,11 +6,13 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from ftc import master
+from ftc import paths
 from ftc.sweep.metrics import metric_columns
 
-# Where a sweep's results go by default: results/sweeps/<name>/.
-RESULTS = master.ROOT / "results" / "sweeps"
+
+def default_folder(name: str) -> Path:
+    """Where a sweep's results go by default: <ftc.paths.results_dir()>/sweeps/<name>/."""
+    return paths.results_dir() / "sweeps" / name
 
 
 def schema(varied: dict, joints: int = 2):

@@ -21,11 +21,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from ftc import master  # noqa: E402
 from ftc.sweep.metrics import PER_JOINT, joints  # noqa: E402
 from ftc.sweep.parts import read_runs  # noqa: E402
 from ftc.sweep.spec import Spec  # noqa: E402
-from ftc.sweep.variables import display, fmt, fmu_label  # noqa: E402
+from ftc.sweep.variables import catalogue, display, fmt, fmu_label, law_names  # noqa: E402
 
 UNITS = {"rmse": "rad", "max_error": "rad", "peak_torque": "N.m", "torque_noise": "N.m", "recovery_time": "s"}
 TITLES = {
@@ -35,8 +34,30 @@ TITLES = {
     "torque_noise": "torque noise",
     "recovery_time": "recovery time",
 }
-LAW_ORDER = list(master.LAWS)
 OK = ("OK", "Warning")
+
+
+def law_order(spec: Spec) -> list:
+    """The laws by code, as the first scenario's controller lists them (CTC first)."""
+    names = law_names(catalogue(spec.scenarios[0].fmu, spec.fmus))
+    return [names[c] for c in sorted(names)]
+
+
+def preset_order(spec: Spec) -> list:
+    """The presets in the order the spec lists them, scenario by scenario."""
+    order = []
+    for s in spec.scenarios:
+        for p in s.grid.get("preset", [s.fixed["preset"]] if "preset" in s.fixed else []):
+            if p not in order:
+                order.append(p)
+    return order
+
+
+def ordered_laws(spec: Spec, rows: dict, others: bool = True) -> list:
+    """The laws the rows hold, in law_order; with `others`, the ones it does not know after them."""
+    order = law_order(spec)
+    found = set(rows["law"])
+    return [law for law in order if law in found] + (sorted(found - set(order)) if others else [])
 
 
 def load(spec: Spec, out: Path) -> tuple[dict, dict]:
@@ -74,11 +95,10 @@ def group_keys(spec: Spec, rows: dict) -> list:
     return keys
 
 
-def _order(key, value):
+def _order(key, value, laws: list, presets: list):
     if key == "law":
-        return (LAW_ORDER.index(value) if value in LAW_ORDER else 99, value)
+        return (laws.index(value) if value in laws else 99, value)
     if key == "preset":
-        presets = list(master.PRESETS)
         return (presets.index(value) if value in presets else 99, value)
     return (0, value)
 
@@ -87,12 +107,15 @@ def groups(spec, rows) -> list:
     """[(label values, row indices)] in a stable order: scenarios as in the spec, laws CTC first."""
     keys = group_keys(spec, rows)
     scen = [s.name for s in spec.scenarios]
+    laws, presets = law_order(spec), preset_order(spec)
     out = {}
     for i in range(len(rows["run_id"])):
         out.setdefault(tuple(rows[k][i] for k in keys), []).append(i)
 
     def sort_key(item):
-        return tuple((scen.index(v), v) if k == "scenario" else _order(k, v) for k, v in zip(keys, item[0]))
+        return tuple(
+            (scen.index(v), v) if k == "scenario" else _order(k, v, laws, presets) for k, v in zip(keys, item[0])
+        )
 
     return keys, sorted(out.items(), key=sort_key)
 
@@ -156,7 +179,8 @@ def summary(spec: Spec, out: Path, rows: dict, left_out: dict) -> str:
         ]
     lines += ["## Scenarios", ""]
     for s, line in zip(spec.scenarios, spec.describe_varied()):
-        fixed = ", ".join(f"`{k}` = {display(k, v)}" for k, v in s.fixed.items()) or "none"
+        variables = catalogue(s.fmu, spec.fmus)
+        fixed = ", ".join(f"`{k}` = {display(variables.get(k), v)}" for k, v in s.fixed.items()) or "none"
         lines += [
             f"- {line}. Fixed: {fixed}. {how[s.fmu]}, {s.stop_time:g} s"
             + (f", steps of {s.step:g} s" if s.step else "")
@@ -287,7 +311,7 @@ def plot_pareto(spec, rows, path: Path):
 
 
 def plot_distributions(spec, rows, path: Path):
-    laws = [law for law in LAW_ORDER if law in set(rows["law"])] + sorted(set(rows["law"]) - set(LAW_ORDER))
+    laws = ordered_laws(spec, rows)
     fig, axes = plt.subplots(1, len(PER_JOINT), figsize=(3.2 * len(PER_JOINT), 4.2))
     lawcol = np.array(rows["law"])
     ok = np.array([s in OK for s in rows["status"]])
@@ -317,7 +341,7 @@ def plot_joints(spec, rows, path: Path):
     """Each joint's RMSE per law: the median over the runs that did not fail, bars from the best
     run to the worst."""
     columns = [f"rmse[{j}]" for j in joints(spec.joints)]
-    laws = [law for law in LAW_ORDER if law in set(rows["law"])] + sorted(set(rows["law"]) - set(LAW_ORDER))
+    laws = ordered_laws(spec, rows)
     lawcol = np.array(rows["law"])
     ok = np.array([s in OK for s in rows["status"]])
     fig, ax = plt.subplots(figsize=(max(5.5, 1.1 * len(columns) * max(len(laws), 1) * 0.45 + 2), 4.2))
@@ -389,7 +413,7 @@ def plot_heatmap(spec, rows, path: Path) -> bool:
     bins = int(np.clip(round(math.sqrt(points / 2)), 3, 12))
     ia, la = _cells(a, bins)
     ib, lb = _cells(b, bins)
-    laws = [law for law in LAW_ORDER if law in set(rows["law"])]
+    laws = ordered_laws(spec, rows, others=False)
     fig, axes = plt.subplots(1, len(laws), figsize=(4.6 * len(laws), 4.2), squeeze=False)
     for ax, law in zip(axes[0], laws):
         grid = np.full((len(lb), len(la)), np.nan)
@@ -435,7 +459,7 @@ def write(spec: Spec, out: Path) -> list:
 def main(argv=None) -> int:
     import argparse
 
-    from ftc.sweep.parts import RESULTS
+    from ftc.sweep.parts import default_folder
     from ftc.sweep.spec import load_spec
 
     p = argparse.ArgumentParser(description="Rewrites summary.md and the plots of a sweep from its runs.parquet.")
@@ -443,7 +467,7 @@ def main(argv=None) -> int:
     p.add_argument("--out", type=Path)
     a = p.parse_args(argv)
     s = load_spec(a.spec)
-    for f in write(s, a.out or RESULTS / s.name):
+    for f in write(s, a.out or default_folder(s.name)):
         print(f"wrote {f}")
     return 0
 

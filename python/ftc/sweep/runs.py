@@ -15,7 +15,6 @@ from pathlib import Path
 
 import numpy as np
 
-from ftc import master
 from ftc.sweep.keys import SpecError, key
 from ftc.sweep.limits import MAX_STEPS, count
 from ftc.sweep.values import preset_values
@@ -141,8 +140,8 @@ class Expansion:
 
     def preset(self, name: str, at, variables: dict) -> dict:
         if name not in self._presets:
-            controller = self.fmus.get("controller", master.CONTROLLER_FMU)
-            if not Path(controller).is_file() and "closed_loop" in self.fmus:
+            controller = self.fmus.get("controller")
+            if (controller is None or not Path(controller).is_file()) and "closed_loop" in self.fmus:
                 controller = self.fmus["closed_loop"]  # a robot packaged with its closed loop only
             self._presets[name] = preset_values(self.file, at, name, variables, controller)
         return self._presets[name]

@@ -6,18 +6,20 @@ for (`Spec.runs`), so that `--check` counts a spec of any size at once."""
 from __future__ import annotations
 
 import hashlib
+import os
+import stat
 import tomllib
 from pathlib import Path
 
-from ftc import master
+from ftc import archive
 from ftc.sweep import values
 from ftc.sweep.keys import SpecError, key, typename
 from ftc.sweep.limits import MAX_RUNS, count
 from ftc.sweep.metrics import PER_JOINT, joints
 from ftc.sweep.runs import Expansion, Scenario
 from ftc.sweep.variables import (
+    FILE_SUFFIX,
     FMU_NAME,
-    NAMED,
     PAPER_ARM,
     PATHS,
     ROLES,
@@ -34,6 +36,9 @@ SPEC_KEYS = {
     "random", "scenario", "plots",
 }  # fmt: skip
 PACKAGE_ROBOT = "cargo run --release --bin package -- --urdf FILE --name {name}"
+PACKAGE_ARM = "cargo run --release --bin package"
+# A spec is a small text: a list of a million values is some 20 MB of TOML.
+MAX_SPEC_BYTES = 64 << 20
 SCENARIO_KEYS = {"name", "fmu", "stop_time", "step", "metrics", "fixed", "grid", "random"}
 MONITOR = {"start": 3.0, "recovery_bound": 1e-3, "divergence_bound": 1.0}
 METRIC_SOURCES = ("auto", "fmu", "samples")
@@ -73,11 +78,14 @@ class Spec:
     def describe_varied(self) -> list:
         """Lines saying what each scenario varies."""
 
-        def named(k, v):
-            return [{c: n for n, c in NAMED[k].items()}.get(x, x) for x in v] if k in NAMED else v
-
         lines = []
         for s in self.scenarios:
+            variables = catalogue(s.fmu, self.fmus)
+
+            def named(k, v, variables=variables):
+                codes = variables[k].codes if k in variables else None
+                return [{c: n for n, c in codes.items()}.get(x, x) for x in v] if codes else v
+
             parts = [f"`{k}` ∈ {fmt_list(named(k, v))}" for k, v in s.grid.items()]
             parts += [f"`{k}` ~ {d}({', '.join(fmt(x) for x in p)})" for k, (d, p) in s.random.items()]
             if s.count:
@@ -98,22 +106,57 @@ def _robot(file, data: dict) -> str | None:
         return None
     robot = data["robot"]
     if not isinstance(robot, str) or FMU_NAME.fullmatch(robot) is None:
+        shown = repr(robot) if len(repr(robot)) <= 80 else f"{repr(robot)[:60]}… ({len(robot)} characters)"
         raise SpecError(
             file,
             "robot",
             f"the robot is its FMU name (<NAME>ClosedLoop.fmu, <NAME>Controller.fmu + <NAME>Plant.fmu in "
-            f"target/fmu): a letter, then letters, digits and '_'; got {robot!r}",
+            f"the FMU folder): a letter, then letters, digits and '_'; got {shown}",
+        )
+    longest = max(len(suffix) for suffix in FILE_SUFFIX.values())
+    if len(robot) + longest > MAX_FILE_NAME:
+        raise SpecError(
+            file,
+            "robot",
+            f"a robot name of {len(robot)} characters makes FMU file names longer than the {MAX_FILE_NAME} "
+            f"a file system takes (<NAME>{max(FILE_SUFFIX.values(), key=len)}): give the name the robot was "
+            f"packaged under, at most {MAX_FILE_NAME - longest} characters",
         )
     return None if robot == PAPER_ARM else robot
+
+
+# The longest file name Linux, macOS and Windows file systems take (bytes; an FMU name is ASCII).
+MAX_FILE_NAME = 255
+
+
+def _read(file: Path) -> str:
+    """The spec's text: a regular file (a FIFO would block, a device never end) of at most
+    MAX_SPEC_BYTES, in UTF-8; SpecError otherwise."""
+    try:
+        fd = os.open(file, os.O_RDONLY | os.O_NONBLOCK)
+    except OSError as e:
+        raise SpecError(file, "", f"cannot read the spec: {e.strerror}") from None
+    with os.fdopen(fd, "rb") as f:
+        st = os.fstat(f.fileno())
+        if not stat.S_ISREG(st.st_mode):
+            raise SpecError(file, "", "the spec is not a regular file")
+        if st.st_size > MAX_SPEC_BYTES:
+            why = f"the spec has {st.st_size} bytes, more than the {MAX_SPEC_BYTES >> 20} MiB a spec takes"
+            raise SpecError(file, "", why)
+        try:
+            data = f.read(MAX_SPEC_BYTES + 1)
+        except OSError as e:
+            raise SpecError(file, "", f"cannot read the spec: {e.strerror}") from None
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise SpecError(file, "", f"the spec is not UTF-8 text (byte {e.start}): TOML is UTF-8") from None
 
 
 def load_spec(file: Path | str, fmus: dict | None = None) -> Spec:
     """Reads and checks a spec and expands its runs; SpecError before anything runs."""
     file = Path(file)
-    try:
-        text = file.read_text()
-    except OSError as e:
-        raise SpecError(file, "", f"cannot read the spec: {e.strerror}") from None
+    text = _read(file)
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
@@ -122,12 +165,7 @@ def load_spec(file: Path | str, fmus: dict | None = None) -> Spec:
     if unknown:
         raise SpecError(file, key(sorted(unknown)[0]), f"unknown key; a spec has {', '.join(sorted(SPEC_KEYS))}")
     robot = _robot(file, data)
-    default = (
-        robot_fmus(robot)
-        if robot
-        else {"closed_loop": master.CLOSED_LOOP_FMU, "controller": master.CONTROLLER_FMU, "plant": master.PLANT_FMU}
-    )
-    fmus = dict(fmus or default)
+    fmus = dict(fmus or robot_fmus(robot or PAPER_ARM))
     name = data.get("name", file.stem)
     if not isinstance(name, str) or not name or not name.replace("_", "").replace("-", "").replace(".", "").isalnum():
         raise SpecError(
@@ -218,20 +256,23 @@ def _scenario(
             f'fmu is "closed_loop" ({closed}.fmu) or "two_fmus" ({controller} + {plant} '
             f"through the fmpy master), not {path!r}",
         )
+    repackage = f"`{PACKAGE_ROBOT.format(name=robot)}` (FILE: its URDF)" if robot else f"`{PACKAGE_ARM}`"
     for role in ROLES[path]:
-        if Path(fmus[role]).is_file():
+        if _is_file(fmus[role]):
             continue
         if robot is None:
-            raise SpecError(file, "fmu", f"{fmus[role]} is missing: run `cargo run --release --bin package` first")
+            raise SpecError(file, "fmu", f"{fmus[role]} is missing: run {repackage} first")
         others = [r for r in packaged_robots(path, Path(fmus[role]).parent) if r != robot]
         raise SpecError(
             file,
             "robot",
-            f'{fmus[role]} is missing (robot = "{robot}", fmu = "{path}"): package the robot with '
-            f"`{PACKAGE_ROBOT.format(name=robot)}` (FILE: its URDF)"
+            f'{fmus[role]} is missing (robot = "{robot}", fmu = "{path}"): package the robot with {repackage}'
             + (f"; robots with these FMUs in {Path(fmus[role]).parent}: {', '.join(others)}" if others else ""),
         )
-    variables = catalogue(path, fmus)
+    try:
+        variables = catalogue(path, fmus)
+    except archive.ArchiveError as e:
+        raise SpecError(file, "robot" if robot else "fmu", f"{e}: package it again with {repackage}") from None
     n_joints, disagree = joint_count(path, variables)
     if disagree:
         raise SpecError(file, "robot" if robot else "fmu", f"{variables.label}: {disagree}")
@@ -283,6 +324,14 @@ def _scenario(
     if step is not None and step > 1000.0 and path == "closed_loop":
         raise SpecError(file, k("step"), f"a step of {step} s exceeds the 10^6 ticks (1000 s) one fmi2DoStep takes")
     return Scenario(sname, path, stop_time, step, metrics, fixed, grid, random, n_draws, seed, joints=n_joints)
+
+
+def _is_file(path) -> bool:
+    """Whether `path` is a regular file (False for a name the file system refuses, too long say)."""
+    try:
+        return Path(path).is_file()
+    except OSError:
+        return False
 
 
 def _plots(file, plots, varied: dict) -> dict:

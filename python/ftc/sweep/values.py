@@ -14,10 +14,10 @@ from pathlib import Path
 
 import numpy as np
 
-from ftc import master
+from ftc import archive, master
 from ftc.sweep.keys import Key, SpecError, key, typename
 from ftc.sweep.limits import INT32, MAX_RUNS, count
-from ftc.sweep.variables import NAMED, PSEUDO, Var
+from ftc.sweep.variables import PSEUDO, Var
 
 DISTRIBUTIONS = {"uniform": "[low, high]", "normal": "[mean, std]", "integers": "[low, high] (both included)"}
 
@@ -41,10 +41,11 @@ def check_value(file, at, name: str, var: Var | None, value, path: str):
     if name == "preset":
         if not isinstance(value, str):
             raise SpecError(
-                file, at, f"a preset is a name (presets/*.ssv) or a path to an .ssv file, not {typename(value)}"
+                file,
+                at,
+                f"a preset is a name (one the controller FMU carries) or a path to an .ssv file, not {typename(value)}",
             )
-        preset_path(file, at, value)
-        return value
+        return value  # looked up when the scenario's FMUs are known (runs.Expansion.preset)
     if name == "master.delay":
         if path != "two_fmus":
             raise SpecError(
@@ -66,13 +67,13 @@ def check_value(file, at, name: str, var: Var | None, value, path: str):
         _in_range(file, at, var, real)
         return real
     if var.type == "Integer":
-        if isinstance(value, str) and name in NAMED:
-            if value not in NAMED[name]:
-                names = ", ".join(f"{k} = {v}" for k, v in NAMED[name].items())
+        if isinstance(value, str) and var.codes:
+            if value not in var.codes:
+                names = ", ".join(f"{k} = {v}" for k, v in var.codes.items())
                 raise SpecError(file, at, f"{value!r} is not a {name} name; the names are {names}")
-            return NAMED[name][value]
+            return var.codes[value]
         if isinstance(value, bool) or not isinstance(value, int):
-            names = f" or one of the names {', '.join(NAMED[name])}" if name in NAMED else ""
+            names = f" or one of the names {', '.join(var.codes)}" if var.codes else ""
             raise SpecError(file, at, f"{name} is an Integer{names}; {value!r} is {typename(value)}")
         _in_range(file, at, var, value)
         return value
@@ -116,40 +117,54 @@ def check_name(file, at, name: str, variables: dict, path: str) -> Var | None:
     return var
 
 
-def preset_path(file, at, value: str) -> Path:
-    """The .ssv file of a preset name or path, or SpecError."""
+def preset_path(file, at, value: str, controller_fmu) -> Path | None:
+    """The .ssv file a preset path names (relative to the spec's folder, or as given), None for a
+    preset name (which the controller FMU carries), or SpecError."""
     p = Path(value)
-    candidates = [master.PRESETS_DIR / f"{value}.ssv"] if not p.suffix else [Path(file).parent / p, master.ROOT / p, p]
-    for c in candidates:
-        if c.is_file():
-            return c
-    raise SpecError(
-        file,
-        at,
-        f"no preset {value!r}: the presets are {', '.join(master.PRESETS)} (presets/*.ssv), "
-        "or give a path to an .ssv file",
-    )
+    if not p.suffix:
+        names = _presets(file, at, controller_fmu)
+        if value not in names:
+            raise SpecError(
+                file,
+                at,
+                f"no preset {value!r}: {Path(controller_fmu).name} carries {', '.join(names) or 'none'} "
+                "(resources/presets/), or give a path to an .ssv file",
+            )
+        return None
+    for c in (Path(file).parent / p, p):
+        try:
+            if c.is_file():
+                return c
+        except OSError:  # a name too long for the file system, say
+            continue
+    raise SpecError(file, at, f"no preset file {value!r} (relative to the spec's folder, or as given)")
+
+
+def _presets(file, at, controller_fmu) -> list:
+    try:
+        return master.presets(controller_fmu)
+    except archive.ArchiveError as e:
+        raise SpecError(file, at, f"the presets are read from {e}") from None
 
 
 def preset_values(file, at, value: str, variables: dict, controller_fmu) -> dict:
     """A preset's controller values (`controller.<name>` -> value), each checked like a [fixed] one."""
-    path = preset_path(file, at, value)
+    path = preset_path(file, at, value, controller_fmu)
+    shown = path or f"{Path(controller_fmu).name}'s preset {value!r}"
     try:
-        values = master.load_preset(path, controller_fmu)
-    except Exception as e:  # a hand-made .ssv: not XML, an unknown item, a value that is no number
-        raise SpecError(
-            file, at, f"{path} is not a parameter set of {Path(controller_fmu).name} ({type(e).__name__}: {e})"
-        ) from None
+        values = master.load_preset(path or value, controller_fmu)
+    except ValueError as e:  # a hand-made .ssv: not XML, an unknown item, a value that is no number
+        raise SpecError(file, at, f"{shown} is not a parameter set of {Path(controller_fmu).name} ({e})") from None
     out = {}
     for name, v in values.items():
         full = f"controller.{name}"
         var = variables.get(full)
         if var is None or var.causality != "parameter":
-            raise SpecError(file, at, f"{path} sets {name!r}, which is not a parameter of the controller")
+            raise SpecError(file, at, f"{shown} sets {name!r}, which is not a parameter of the controller")
         try:
             out[full] = check_value(file, at, full, var, v, "")
         except SpecError as e:
-            raise SpecError(file, at, f"the preset {path} sets {e.why}") from None
+            raise SpecError(file, at, f"the preset {shown} sets {e.why}") from None
     return out
 
 

@@ -9,23 +9,20 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-from ftc import master
+from ftc import archive, master, paths
 from ftc.sweep.limits import INT32
 
 PATHS = ("closed_loop", "two_fmus")
 # The FMUs of each path, by role; the paper's arm is the robot named "Arm".
 ROLES = {"closed_loop": ("closed_loop",), "two_fmus": ("controller", "plant")}
 FILE_SUFFIX = {"closed_loop": "ClosedLoop.fmu", "controller": "Controller.fmu", "plant": "Plant.fmu"}
-PAPER_ARM = "Arm"
+PAPER_ARM = paths.ARM
 # The packager's rule for an FMU name (src/models/robot.rs, RobotSpec::choose).
 FMU_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*")
 # The controller's external reference (its `reference` = 2): inputs nothing else drives in a
 # sweep, so a spec may set them like parameters; they hold that value (or their start value) for
 # the whole run.
 REFERENCE_INPUT = re.compile(r"controller\.(q_ref|qdot_ref|qddot_ref)\[\d+\]")
-# Selectors that may be given by name.
-NAMED = {"controller.law": master.LAWS, "plant.fault": master.FAULTS}
-LAW_NAMES = {v: k for k, v in master.LAWS.items()}
 # Settings that are not FMU variables.
 PSEUDO = {
     "preset": "a preset name (presets/*.ssv) or a path to an .ssv file",
@@ -42,6 +39,7 @@ class Var:
     variability: str
     min: float | int | None = None  # as declared in modelDescription.xml (the variable's or its type's)
     max: float | int | None = None
+    codes: dict | None = None  # a selector's codes by name, as its description lists them (ftc.master.selector)
 
     @property
     def bounds(self) -> tuple:
@@ -76,15 +74,18 @@ class Var:
         return self.causality == "input" and REFERENCE_INPUT.fullmatch(self.name) is not None
 
 
-def robot_fmus(robot: str, folder: Path = master.FMU_DIR) -> dict:
+def robot_fmus(robot: str, folder: Path | None = None) -> dict:
     """The FMUs of a robot by role: <folder>/<robot>ClosedLoop.fmu, <robot>Controller.fmu and
-    <robot>Plant.fmu (the paper's arm is "Arm")."""
-    return {role: Path(folder) / f"{robot}{suffix}" for role, suffix in FILE_SUFFIX.items()}
+    <robot>Plant.fmu (the paper's arm is "Arm"; the folder defaults to ftc.paths.fmu_dir())."""
+    folder = Path(folder) if folder is not None else paths.fmu_dir()
+    return {role: folder / f"{robot}{suffix}" for role, suffix in FILE_SUFFIX.items()}
 
 
-def packaged_robots(path: str, folder: Path = master.FMU_DIR) -> list:
-    """The robots with the FMUs of a path in the folder, the paper's arm left out."""
-    names = {p.name[: -len("Plant.fmu")] for p in Path(folder).glob("*Plant.fmu")}
+def packaged_robots(path: str, folder: Path | None = None) -> list:
+    """The robots with the FMUs of a path in the folder (default ftc.paths.fmu_dir()), the paper's
+    arm left out."""
+    folder = Path(folder) if folder is not None else paths.fmu_dir()
+    names = {p.name[: -len("Plant.fmu")] for p in folder.glob("*Plant.fmu")}
     found = [n for n in names if all(f.is_file() for r, f in robot_fmus(n, folder).items() if r in ROLES[path])]
     return sorted(n for n in found if n != PAPER_ARM)
 
@@ -96,10 +97,9 @@ def _bound(text, kind: str):
 
 
 def _variables(fmu: Path, prefix: str = "") -> dict:
-    from fmpy import read_model_description
-
+    """The FMU's variables as a spec names them; ArchiveError if it is not a whole FMU (ftc.archive)."""
     out = {}
-    for v in read_model_description(str(fmu)).modelVariables:
+    for v in archive.model_description(fmu).modelVariables:
         start = v.start
         if start is not None:
             cast = {"Real": float, "Integer": int, "Enumeration": int}.get(v.type, lambda s: s in ("true", "1", True))
@@ -109,7 +109,8 @@ def _variables(fmu: Path, prefix: str = "") -> dict:
         low = v.min if v.min is not None else getattr(declared, "min", None)
         high = v.max if v.max is not None else getattr(declared, "max", None)
         bounds = (_bound(low, kind), _bound(high, kind)) if kind in ("Real", "Integer") else (None, None)
-        out[prefix + v.name] = Var(prefix + v.name, kind, start, v.causality, v.variability, *bounds)
+        codes = master.selector_codes(v) or None
+        out[prefix + v.name] = Var(prefix + v.name, kind, start, v.causality, v.variability, *bounds, codes)
     return out
 
 
@@ -179,11 +180,17 @@ def joint_count(path: str, variables: dict) -> tuple[int, str]:
     return n, ""
 
 
-def display(name: str, value) -> str:
+def display(var: Var | None, value) -> str:
     """A setting as a spec would give it: selectors by name."""
-    if name in NAMED:
-        return next((n for n, c in NAMED[name].items() if c == value), str(value))
+    if var is not None and var.codes:
+        return next((n for n, c in var.codes.items() if c == value), str(value))
     return fmt(value)
+
+
+def law_names(variables: dict) -> dict:
+    """The controller's laws by code ({1: "CTC", ...}), as its description lists them."""
+    law = variables.get("controller.law")
+    return {c: n for n, c in (law.codes or {}).items()} if law is not None else {}
 
 
 def fmt(x) -> str:

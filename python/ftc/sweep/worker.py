@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 from distributed import WorkerPlugin
 
-from ftc import master
+from ftc import archive, master
 from ftc.sweep import metrics
 
 STATUS = {0: "OK", 1: "Warning", 2: "Discard", 3: "Error", 4: "Fatal", 5: "Pending"}
@@ -80,10 +80,8 @@ class _Instance:
     """One FMU instance for many runs: fmi2Reset between them; made anew after a fatal error."""
 
     def __init__(self, fmu_path: str, name: str):
-        from fmpy import read_model_description
-
         self.path, self.name = fmu_path, name
-        self.md = read_model_description(fmu_path)
+        self.md = archive.model_description(fmu_path)
         self.vars = {v.name: v for v in self.md.modelVariables}
         self.unzipped = master.unzip_for(self, fmu_path, under=_scratch())
         self._instantiate()

@@ -3,9 +3,10 @@
 (payload +50 %, a one-sample computation delay), all through the FMUs with fmpy. Writes
 results/tuning.md and results/tuning.png.
 
-`scripts/tuning.sh` runs the study as the sweep sweeps/tuning.toml and then `tuning.py --sweep
-results/sweeps/tuning`, which builds the same rows from its runs.parquet (the same numbers, tested);
-without --sweep this script runs the rows itself, one after the other.
+`scripts/tuning.sh` runs the study as the sweep sweeps/tuning.toml and then `python -m
+ftc.studies.tuning --sweep results/sweeps/tuning`, which builds the same rows from its
+runs.parquet (the same numbers, tested); without --sweep this module runs the rows itself, one
+after the other.
 
 Metrics over 3-30 s: tracking RMSE of q_true - q_des (per joint, then RMS over the joints), and
 torque noise: the std of tau minus its centred 51-sample moving average (per joint, then RMS over
@@ -22,13 +23,23 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ftc import master
+from ftc import master, paths
 
 NOISE = 1e-5
 SEEDS = (1, 2, 3)
 ENCODER = 2 * np.pi / 65536
 WINDOW = 51
 LAWS = ("Proposed", "CTC_ESO")
+# The rows' order: from the paper's tuning to the most aggressive (the README's table).
+ORDER = ("paper", "paper_lpf", "quiet", "balanced", "precise")
+
+
+def presets() -> list:
+    """The presets ArmController.fmu carries, in ORDER (any others after them)."""
+    carried = master.presets()
+    return [p for p in ORDER if p in carried] + sorted(set(carried) - set(ORDER))
+
+
 # What the issue asks of each preset's proposed law, as ratios to the paper preset's (RMSE, torque noise).
 ACCEPTANCE = {"paper_lpf": (1.05, 0.26), "quiet": (0.85, 0.020), "balanced": (0.19, 0.064), "precise": (0.080, 0.19)}
 
@@ -66,7 +77,7 @@ def study(seeds=SEEDS):
     """All rows of the study: {(condition, preset, law): (rmse, torque noise)}."""
     rows = {}
     encoder = {"sensor.resolution[1]": ENCODER, "sensor.resolution[2]": ENCODER}
-    for preset in master.PRESETS:
+    for preset in presets():
         for law in LAWS:
             rows[("noise 1e-5 rad", preset, law)] = mean_over_seeds(preset, law)
             rows[("16-bit encoder", preset, law)] = run(preset, law, encoder)
@@ -77,7 +88,8 @@ def study(seeds=SEEDS):
 
 CONDITIONS = ("noise 1e-5 rad", "16-bit encoder", "noise + payload m2 = 1.95", "noise + one-sample delay")
 THROUGH_FMPY = (
-    "Case 2 (abrupt fault), h = 1 ms, through ArmController.fmu and ArmPlant.fmu with fmpy\n(`python -m ftc.tuning`)."
+    "Case 2 (abrupt fault), h = 1 ms, through ArmController.fmu and ArmPlant.fmu with fmpy\n"
+    "(`python -m ftc.studies.tuning`)."
 )
 THROUGH_SWEEP = (
     "Case 2 (abrupt fault), 1 ms ticks, by the sweep `sweeps/tuning.toml` (`scripts/tuning.sh`): the\n"
@@ -105,7 +117,7 @@ def rows_from_sweep(folder: Path):
             t["torque_noise"][i],
         )
     rows = {}
-    for preset in master.PRESETS:
+    for preset in presets():
         for law in LAWS:
             for condition in CONDITIONS[:2]:
                 rows[(condition, preset, law)] = None
@@ -154,7 +166,7 @@ def plot(rows, path: Path):
     fig, ax = plt.subplots(figsize=(7, 5))
     markers = {"Proposed": "o", "CTC_ESO": "s"}
     for law in LAWS:
-        pts = [(rows[("noise 1e-5 rad", p, law)], p) for p in master.PRESETS]
+        pts = [(rows[("noise 1e-5 rad", p, law)], p) for p in presets()]
         ax.loglog(
             [v[1] for v, _ in pts],
             [v[0] for v, _ in pts],
@@ -178,7 +190,7 @@ def plot(rows, path: Path):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--out", type=Path, default=master.ROOT / "results")
+    parser.add_argument("--out", type=Path, help="output folder (default: ftc.paths.results_dir())")
     parser.add_argument(
         "--sweep",
         type=Path,
@@ -186,6 +198,7 @@ def main(argv=None):
         help="the rows from a run of sweeps/tuning.toml (e.g. results/sweeps/tuning) instead of running them here",
     )
     args = parser.parse_args(argv)
+    args.out = args.out or paths.results_dir()
     args.out.mkdir(parents=True, exist_ok=True)
     if args.sweep:
         rows = rows_from_sweep(args.sweep)

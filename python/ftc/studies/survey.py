@@ -8,20 +8,26 @@ reference through the paper's controller (RMSE of q - q_des over 1..3 s, URDF da
 plant, paper gains). Each refusal is checked against the file: its reason must be true of it
 (`truth`).
 
-    python -m ftc.survey [--collection example-robot-data|pybullet_data] [--track arms|all] [--out FILE]
+    python -m ftc.studies.survey [--collection example-robot-data|pybullet_data] [--track arms|all] [--out FILE]
 
 --track arms runs the loop for the ARMS chains and for the chain of each file that packages with
 the defaults (a single arm); --track all for every chain of 1 to 12 joints (an hour or so).
 
 Collections: example-robot-data (69 files, installed with pinocchio) and pybullet_data (the URDFs
 inside the pybullet wheel; only its robots, ROBOTS, not its hundreds of props).
+
+It runs the release packager and examples/chain_dynamics of the checkout the working directory is
+in (target/release/); the command builds what is missing, the functions (and the tests) only say
+how (`require_tools`).
 """
 
 from __future__ import annotations
 
 import argparse
 import contextlib
+import datetime
 import hashlib
+import platform
 import re
 import subprocess
 import tempfile
@@ -32,12 +38,13 @@ from pathlib import Path
 
 import numpy as np
 
-from ftc import master
+from ftc import master, paths
 
-ROOT = master.ROOT
-
-PACKAGER = ROOT / "target" / "release" / "package"
-DYNAMICS = ROOT / "target" / "release" / "examples" / "chain_dynamics"
+# The checkout's tools: target/release/<path>, and the command that builds each.
+TOOLS = {
+    "package": "cargo build --release --bin package",
+    "examples/chain_dynamics": "cargo build --release --example chain_dynamics",
+}
 MAX_JOINTS = 12
 # The joint counts the library instantiates (src/models/registry.rs): every chain it packages.
 INSTANTIABLE = range(1, MAX_JOINTS + 1)
@@ -126,12 +133,33 @@ def collection(name: str) -> tuple[Path, list[str]]:
     raise ValueError(f"unknown collection {name!r}: example-robot-data or pybullet_data")
 
 
+def checkout() -> Path:
+    """The checkout the working directory is in (RuntimeError outside one)."""
+    root = paths.checkout()
+    if root is None:
+        raise RuntimeError(
+            f"the survey runs the packager of an ftc-fmu checkout: run it inside one ({Path.cwd()} is not)"
+        )
+    return root
+
+
+def tool(name: str) -> Path:
+    """target/release/<name> of the checkout ("package", "examples/chain_dynamics"), which may not exist yet."""
+    return checkout() / "target" / "release" / name
+
+
+def require_tools() -> None:
+    """RuntimeError naming the command to run for each tool not built."""
+    missing = [command for name, command in TOOLS.items() if not tool(name).is_file()]
+    if missing:
+        raise RuntimeError(f"not built: run `{' && '.join(missing)}` in {checkout()} (scripts/test.sh does)")
+
+
 def build() -> None:
-    """The release packager and the dynamics tool, if missing."""
-    if not PACKAGER.exists():
-        subprocess.run(["cargo", "build", "--release", "--bin", "package"], cwd=ROOT, check=True)
-    if not DYNAMICS.exists():
-        subprocess.run(["cargo", "build", "--release", "--example", "chain_dynamics"], cwd=ROOT, check=True)
+    """The release packager and the dynamics tool, if missing (the command-line study only)."""
+    for name, command in TOOLS.items():
+        if not tool(name).is_file():
+            subprocess.run(command.split(), cwd=checkout(), check=True)
 
 
 def package(
@@ -144,13 +172,13 @@ def package(
 ) -> subprocess.CompletedProcess:
     """`package --urdf urdf` with the options given (FMUs under out/, or the packager's default
     place: the checkout's target/ when it runs inside it)."""
-    cmd = [str(PACKAGER), "--urdf", str(urdf)]
+    cmd = [str(tool("package")), "--urdf", str(urdf)]
     for flag, value in (("--base", base), ("--tip", tip), ("--name", name), ("--out", out)):
         if value is not None:
             cmd += [flag, str(value)]
     if check:
         cmd.append("--check")
-    return subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=600)
+    return subprocess.run(cmd, cwd=checkout(), capture_output=True, text=True, timeout=600)
 
 
 # --- The file as a plain tree (independent of the packager's reader) --------------------------
@@ -277,7 +305,11 @@ def dynamics_error(urdf: Path, base: str | None, tip: str | None, keep: list, st
     x = rng.uniform(-np.pi, np.pi, (states, 2 * n))
     text = "\n".join(" ".join(f"{v:.17g}" for v in row) for row in x) + "\n"
     run = subprocess.run(
-        [str(DYNAMICS), str(urdf), tip or "", base or ""], input=text, capture_output=True, text=True, check=True
+        [str(tool("examples/chain_dynamics")), str(urdf), tip or "", base or ""],
+        input=text,
+        capture_output=True,
+        text=True,
+        check=True,
     )
     ours = np.array([[float(v) for v in line.split()] for line in run.stdout.splitlines()])
     worst = 0.0
@@ -465,7 +497,7 @@ def loop(
     if not friction:
         plant.update({f"friction.{kind}[{i}]": 0.0 for kind in ("viscous", "coulomb") for i in range(1, n + 1)})
     if fault is not None:
-        plant["fault"] = master.FAULTS["abrupt"]
+        plant["fault"] = master.code(fmus[1], "fault", "abrupt")
         for i in range(1, n + 1):
             plant[f"abrupt.Tf[{i}]"], plant[f"abrupt.theta[{i}]"] = fault
     run = master.simulate(
@@ -475,7 +507,7 @@ def loop(
         h=1e-3,
         joints=n,
         reference=reference,
-        controller_values={"law": master.LAWS[law]},
+        controller_values={"law": master.code(fmus[0], "law", law)},
         plant_values=plant,
         record={
             "plant": [f"q[{i}]" for i in range(1, n + 1)],
@@ -562,9 +594,9 @@ RESULTS_HEADER = """# Every URDF of example-robot-data through the packager and 
 {summary}
 
 One row per URDF file of example-robot-data ({count} files), written by `scripts/robots.sh`
-(`python -m ftc.survey --results`), {seconds:.0f} s on this machine. The chain of a row:
+(`python -m ftc.studies.survey --results`). The chain of a row:
 
-1. the file's first entry in `ARMS` of python/ftc/survey.py where it has one (an arm on a
+1. the file's first entry in `ARMS` of python/ftc/studies/survey.py where it has one (an arm on a
    torso or a mobile base: `--base` the torso, `--tip` the wrist or tool link; Panda to
    `panda_link8`, before its fingers);
 2. otherwise the packager's defaults (the README's rules: the URDF's root as base, the leaf
@@ -575,7 +607,7 @@ One row per URDF file of example-robot-data ({count} files), written by `scripts
 Every chain is packaged under a name of its own (Survey<hash>, into a temporary folder that is
 removed afterwards), so a URDF robot name that is no FMU name (double_pendulum's `2dof_planar`)
 does not stop it; the row says so. A refusal is the packager's first line, with whether its
-reason was checked true on the file (`truth` in python/ftc/survey.py) or pinocchio refuses the
+reason was checked true on the file (`truth` in python/ftc/studies/survey.py) or pinocchio refuses the
 file too.
 
 Runs: the two FMI 2.0 FMUs in `ftc.master.simulate` at h = 1 ms for {stop:.0f} s, the URDF's
@@ -703,8 +735,11 @@ def result_row(folder: Path, file: str) -> Row:
     return row
 
 
-def results(name: str = "example-robot-data") -> str:
-    """results/robots_all.md: one row per file of the collection (RESULTS_HEADER says what)."""
+def results(name: str = "example-robot-data") -> tuple[str, float]:
+    """results/robots_all.md: one row per file of the collection (RESULTS_HEADER says what), and the
+    seconds it took (which go to a log, not into the table: the table reproduces, the time does not)."""
+    if not tool("package").is_file():
+        raise RuntimeError(f"not built: run `{TOOLS['package']}` in {checkout()}")
     start = time.monotonic()
     folder, files = collection(name)
     rows = []
@@ -731,7 +766,6 @@ def results(name: str = "example-robot-data") -> str:
     header = RESULTS_HEADER.format(
         summary=summary,
         count=len(files),
-        seconds=time.monotonic() - start,
         stop=STOP,
         start=1.0,
         onset=ONSET,
@@ -739,7 +773,18 @@ def results(name: str = "example-robot-data") -> str:
         limit=TRACKING_LIMIT,
         columns="| " + " | ".join(COLUMNS) + " |\n" + "|---" * len(COLUMNS) + "|",
     )
-    return header + "\n".join(r.line() for r in rows) + "\n"
+    return header + "\n".join(r.line() for r in rows) + "\n", time.monotonic() - start
+
+
+def log_run(table: Path, seconds: float, what: str) -> Path:
+    """Appends when, where and how long a run took to logs/<table>.log beside the table (results/logs/
+    is not committed: a table holds only what reproduces). Returns the log's path."""
+    log = table.parent / "logs" / f"{table.stem}.log"
+    log.parent.mkdir(parents=True, exist_ok=True)
+    stamp = datetime.datetime.now().astimezone().isoformat(timespec="seconds")
+    with log.open("a") as f:
+        f.write(f"{stamp} {platform.node()} {what}: {seconds:.0f} s, wrote {table}\n")
+    return log
 
 
 def main() -> None:
@@ -753,11 +798,16 @@ def main() -> None:
     )
     parser.add_argument("--out", type=Path, help="write the table here (markdown)")
     args = parser.parse_args()
-    table = results(args.collection) if args.results else survey(args.collection, args.track)
+    start = time.monotonic()
+    if args.results:
+        table, seconds = results(args.collection)
+    else:
+        table, seconds = survey(args.collection, args.track), time.monotonic() - start
     if args.out:
         args.out.parent.mkdir(parents=True, exist_ok=True)
         args.out.write_text(table)
-        print(f"wrote {args.out}")
+        log = log_run(args.out, seconds, f"python -m ftc.studies.survey --collection {args.collection}")
+        print(f"wrote {args.out} ({seconds:.0f} s, logged in {log})")
 
 
 if __name__ == "__main__":

@@ -1,5 +1,10 @@
 """Reproduces the paper's two cases with all three laws through the FMUs (fmpy), and writes
-results/table2.md, one CSV per run, and figures like the paper's Figures 3-12."""
+results/table2.md, one CSV per run, and figures like the paper's Figures 3-12.
+
+    python -m ftc.studies.reproduce [--out DIR] [--controller FMU] [--plant FMU]
+
+The FMUs default to ArmController.fmu and ArmPlant.fmu of ftc.paths (FTC_FMU_DIR), the output
+folder to ftc.paths.results_dir()."""
 
 from __future__ import annotations
 
@@ -12,13 +17,15 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ftc import master
+from ftc import master, paths
 
 # Table 2 of the paper (RMSE, rad): case -> law -> (joint 1, joint 2).
 PAPER_TABLE2 = {
     1: {"CTC": (1.19e-2, 1.01e-2), "CTC_ESO": (4.12e-4, 3.97e-4), "Proposed": (1.59e-4, 1.66e-4)},
     2: {"CTC": (1.47e-2, 1.67e-2), "CTC_ESO": (2.41e-4, 2.99e-4), "Proposed": (1.12e-4, 1.20e-4)},
 }
+# The paper's cases: case 1 is the incipient fault, case 2 the abrupt one (the plant's `fault` names).
+CASES = {1: "incipient", 2: "abrupt"}
 LABELS = {"CTC": "CTC", "CTC_ESO": "CTC-ESO", "Proposed": "Proposed"}
 COLOURS = {"CTC": "green", "CTC_ESO": "blue", "Proposed": "red"}
 
@@ -38,7 +45,7 @@ def table2(rmse: dict) -> str:
             for j in range(2):
                 paper = PAPER_TABLE2[case][law][j]
                 lines.append(
-                    f"| {case} ({master.CASES[case]}) | {LABELS[law]} | {j + 1} | "
+                    f"| {case} ({CASES[case]}) | {LABELS[law]} | {j + 1} | "
                     f"{values[j]:.3e} | {paper:.3e} | {values[j] / paper:.2f} |"
                 )
     lines += ["", "CTC-ESO / Proposed (the paper's ratio is about 2.5):", ""]
@@ -70,7 +77,7 @@ def two_joints(title: str, path: Path, draw):
 
 
 def figures(case: int, runs: dict, out: Path, first_figure: int):
-    name = master.CASES[case]
+    name = CASES[case]
     p = runs["Proposed"]
     t = p.t
     n = first_figure
@@ -121,22 +128,28 @@ def figures(case: int, runs: dict, out: Path, first_figure: int):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--out", type=Path, default=master.ROOT / "results", help="output folder (default: results/)")
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", type=Path, help="output folder (default: ftc.paths.results_dir())")
+    parser.add_argument("--controller", type=Path, help="the controller FMU (default: ArmController.fmu of ftc.paths)")
+    parser.add_argument("--plant", type=Path, help="the plant FMU (default: ArmPlant.fmu of ftc.paths)")
     args = parser.parse_args(argv)
-    args.out.mkdir(parents=True, exist_ok=True)
+    out = args.out or paths.results_dir()
+    controller = args.controller or paths.fmu("Arm", "controller")
+    plant = args.plant or paths.fmu("Arm", "plant")
+    out.mkdir(parents=True, exist_ok=True)
+    laws = master.selector(controller, "law")
     rmse = {}
-    for case, fault in master.CASES.items():
+    for case, fault in CASES.items():
         runs = {}
-        for law in master.LAWS:
-            run = master.closed_loop(law=law, fault=fault)
+        for law in laws:
+            run = master.closed_loop(law=law, fault=fault, controller_fmu=controller, plant_fmu=plant)
             runs[law] = run
-            write_csv(args.out / f"case{case}_{law}.csv", run)
+            write_csv(out / f"case{case}_{law}.csv", run)
             print(f"case {case} ({fault}), {LABELS[law]:8s}: RMSE {run.rmse()[0]:.3e}, {run.rmse()[1]:.3e} rad")
         rmse[case] = {law: run.rmse() for law, run in runs.items()}
-        figures(case, runs, args.out, first_figure=3 if case == 1 else 8)
-    (args.out / "table2.md").write_text(table2(rmse))
-    print(f"wrote {args.out / 'table2.md'}, CSV time series and figures in {args.out}")
+        figures(case, runs, out, first_figure=3 if case == 1 else 8)
+    (out / "table2.md").write_text(table2(rmse))
+    print(f"wrote {out / 'table2.md'}, CSV time series and figures in {out}")
 
 
 if __name__ == "__main__":

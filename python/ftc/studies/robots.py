@@ -19,7 +19,10 @@ The controller gains are the paper's defaults:
 the computed-torque law and the ESO work in acceleration units through the nominal M(q), so they
 carry over to these arms unchanged.
 
-    python python/robots.py (or python -m ftc.robots) [--stop 10] [--fault-time 5] [--package]
+    python -m ftc.studies.robots [--stop 10] [--fault-time 5] [--package] [--out DIR]
+
+The FMUs are read from ftc.paths.fmu_dir() (FTC_FMU_DIR); --package writes them there first with
+the packager of the checkout the working directory is in (`cargo run --release --bin package`).
 """
 
 from __future__ import annotations
@@ -31,11 +34,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ftc import master
-
-ROOT = master.ROOT
-FMU_DIR = master.FMU_DIR
-RESULTS = ROOT / "results"
+from ftc import master, paths
 
 
 def robots_dir() -> Path:
@@ -61,11 +60,11 @@ class Arm:
 
     @property
     def controller(self) -> Path:
-        return FMU_DIR / f"{self.name}Controller.fmu"
+        return paths.fmu(self.name, "controller")
 
     @property
     def plant(self) -> Path:
-        return FMU_DIR / f"{self.name}Plant.fmu"
+        return paths.fmu(self.name, "plant")
 
     @property
     def n(self) -> int:
@@ -116,8 +115,20 @@ PAYLOAD_SHARE = 0.3
 CASES = ("fault-free", "abrupt", "payload", "payload+balanced")
 
 
+def packaging_command(arm: Arm) -> str:
+    """The command that packages the arm's FMUs, as a message shows it."""
+    tip = f" --tip {arm.tip}" if arm.tip else ""
+    return f"cargo run --release --bin package -- --urdf {arm.urdf_path} --name {arm.name}{tip}"
+
+
 def package(arm: Arm) -> None:
-    """Writes the arm's two FMUs into target/fmu/ (cargo run --release --bin package -- --urdf ...)."""
+    """Writes the arm's FMUs with the packager of the working directory's checkout (cargo run
+    --release --bin package -- --urdf ... --out <the folder of ftc.paths.fmu_dir()>)."""
+    root, folder = paths.checkout(), paths.fmu_dir()
+    if root is None:
+        raise RuntimeError(f"packaging {arm.name} needs the ftc-fmu checkout: run `{packaging_command(arm)}` in it")
+    if folder.name != "fmu":
+        raise RuntimeError(f"the packager writes FMUs into <out>/fmu, not into {folder}: package {arm.name} by hand")
     cmd = [
         "cargo",
         "run",
@@ -130,10 +141,12 @@ def package(arm: Arm) -> None:
         str(arm.urdf_path),
         "--name",
         arm.name,
+        "--out",
+        str(folder.parent),
     ]
     if arm.tip:
         cmd += ["--tip", arm.tip]
-    subprocess.run(cmd, cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
+    subprocess.run(cmd, cwd=root, check=True, stdout=subprocess.DEVNULL)
 
 
 def plant_values(arm: Arm, case: str, fault_time: float) -> dict:
@@ -151,7 +164,7 @@ def plant_values(arm: Arm, case: str, fault_time: float) -> dict:
 def run(arm: Arm, law: str, case: str, stop_time: float = 10.0, fault_time: float = 5.0) -> master.Run:
     """One closed loop of `arm` under `law` ("CTC", "CTC_ESO", "Proposed") in `case`."""
     preset = master.load_preset("balanced", arm.controller) if case.endswith("balanced") else {}
-    controller = {**preset, "law": master.LAWS[law]}
+    controller = {**preset, "law": master.code(arm.controller, "law", law)}
     n = arm.n
     record = {
         "plant": [f"q[{i}]" for i in range(1, n + 1)] + [f"q_true[{i}]" for i in range(1, n + 1)],
@@ -188,7 +201,7 @@ def study(arms=("ur5", "panda"), stop_time: float = 10.0, fault_time: float = 5.
     for key in arms:
         arm = ARMS[key]
         for case in CASES:
-            laws = ("Proposed",) if case == "payload+balanced" else tuple(master.LAWS)
+            laws = ("Proposed",) if case == "payload+balanced" else tuple(master.selector(arm.controller, "law"))
             for law in laws:
                 r = run(arm, law, case, stop_time, fault_time)
                 e = max(
@@ -205,7 +218,8 @@ def write_table(rows, path: Path, stop_time: float, fault_time: float) -> None:
     lines = [
         "# The controller on real arms: UR5 and Panda through fmpy",
         "",
-        f"Written by `python/robots.py` (called from `scripts/reproduce.sh`). {stop_time:g} s closed loops, 1 ms",
+        f"Written by `python -m ftc.studies.robots` (called from `scripts/reproduce.sh`). {stop_time:g} s closed "
+        "loops, 1 ms",
         "communication step, the robot FMUs of `package --urdf` (UR5: ur5_robot.urdf, 6 joints; Panda: panda.urdf",
         "to panda_link8, 7 joints, hand and fingers rigid). "
         "Reference per joint: q0 + 0.3 sin(2 pi t / 4 s + 0.7 (i-1))",
@@ -266,16 +280,18 @@ def main(argv=None):
     p.add_argument("--stop", type=float, default=10.0)
     p.add_argument("--fault-time", type=float, default=5.0)
     p.add_argument("--package", action="store_true", help="package the two arms' FMUs first")
+    p.add_argument("--out", type=Path, help="output folder (default: ftc.paths.results_dir())")
     args = p.parse_args(argv)
     for arm in ARMS.values():
         if args.package or not (arm.controller.exists() and arm.plant.exists()):
             package(arm)
-    RESULTS.mkdir(exist_ok=True)
+    out = args.out or paths.results_dir()
+    out.mkdir(parents=True, exist_ok=True)
     rows, kept = study(stop_time=args.stop, fault_time=args.fault_time)
-    write_table(rows, RESULTS / "robots.md", args.stop, args.fault_time)
+    write_table(rows, out / "robots.md", args.stop, args.fault_time)
     for key, runs in kept.items():
-        plot(key, runs, RESULTS / f"robot_{key}.png", args.fault_time)
-    print(f"wrote {RESULTS / 'robots.md'}")
+        plot(key, runs, out / f"robot_{key}.png", args.fault_time)
+    print(f"wrote {out / 'robots.md'}")
 
 
 if __name__ == "__main__":
