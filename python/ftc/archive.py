@@ -179,11 +179,42 @@ def _check_fmu_zip(z: zipfile.ZipFile, where: str, budget: Budget, nested_ssp: s
     return Fmu(where, members)
 
 
+# Archives checked in this process, by what identifies a file's content on disk (device, inode,
+# size, modification time): the master checks an FMU when it reads its description and again
+# when it unpacks it, a test suite runs the same FMUs hundreds of times. A file rewritten since
+# is checked again.
+_CHECKED: dict = {}
+_REMEMBERED = 64
+
+
+def _identity(path: Path) -> tuple | None:
+    try:
+        st = path.stat()
+    except OSError:
+        return None  # _open says why
+    return (str(path.resolve()), st.st_dev, st.st_ino, st.st_size, st.st_mtime_ns)
+
+
+def _remembered(kind: str, path: Path, check):
+    key = _identity(path)
+    if key is not None and (kind, key) in _CHECKED:
+        return _CHECKED[(kind, key)]
+    result = check(path)
+    if key is not None:
+        if len(_CHECKED) >= _REMEMBERED:
+            _CHECKED.pop(next(iter(_CHECKED)))
+        _CHECKED[(kind, key)] = result
+    return result
+
+
 def check_fmu(fmu: Path | str) -> Fmu:
     """The FMU at `fmu` checked whole (see the module); ArchiveError otherwise."""
-    path = Path(fmu)
-    with _open(path, "FMU") as z:
-        return _check_fmu_zip(z, str(path), Budget())
+
+    def check(path: Path) -> Fmu:
+        with _open(path, "FMU") as z:
+            return _check_fmu_zip(z, str(path), Budget())
+
+    return _remembered("FMU", Path(fmu), check)
 
 
 @dataclass
@@ -222,6 +253,10 @@ def _source_problem(source: str | None, members: dict) -> str | None:
 def check_ssp(ssp: Path | str) -> Ssp:
     """The SSP at `ssp` checked whole, its components' FMUs included (see the module), and its
     SystemStructure.ssd read by fmpy (read_ssd); ArchiveError otherwise."""
+    return _remembered("SSP", Path(ssp), _check_ssp)
+
+
+def _check_ssp(ssp: Path) -> Ssp:
     from fmpy.ssp.ssd import Component as SsdComponent
     from fmpy.ssp.ssd import System as SsdSystem
     from fmpy.ssp.ssd import read_ssd

@@ -427,8 +427,9 @@ class Run:
 def run_loop(
     ctrl: Slave, plant: Slave, vr_plant_out, vr_ctrl_q, vr_ctrl_out, vr_plant_tau, h: float, steps: int, delay: int = 0
 ):
-    """The master loop proper: the first two plant outputs feed the controller's inputs, the
-    first two controller outputs feed the plant's. Returns both output logs, one row per t_k.
+    """The master loop proper for n = len(vr_ctrl_q) joints: the first n plant outputs read feed
+    the controller's inputs, the first n controller outputs read feed the plant's. Returns both
+    output logs, one row per t_k.
 
     delay = 1 models a one-sample computation delay: the torque computed at t_k is applied over
     [t_k+1, t_k+2), and zero torque over the first step. The controller is not told."""

@@ -7,12 +7,16 @@ line and nothing else. The checks count runs without making them: `--check` answ
 
 from __future__ import annotations
 
+import os
+import shutil
 import subprocess
 import sys
+import zipfile
 from pathlib import Path
 
 import pytest
 
+import packaged
 from ftc.sweep import cli
 from ftc.sweep.keys import SpecError
 from ftc.sweep.limits import MAX_RUNS
@@ -43,13 +47,19 @@ def spec_file(tmp_path, text, name="spec.toml") -> Path:
     return path
 
 
-def refused(tmp_path, text: str, *args) -> str:
-    """Runs the command on the spec; asserts exit status 2, one line on stderr, nothing written;
-    returns `KEY: why` (the line without `error: FILE: `)."""
-    path = spec_file(tmp_path, text)
+def refused(tmp_path, text: str | None, *args, env: dict | None = None, path: Path | None = None) -> str:
+    """Runs the command on the spec (`text` written to spec.toml, or the file at `path`); asserts
+    exit status 2, one line on stderr, nothing written; returns `KEY: why` (the line without
+    `error: FILE: `). `env`: variables set for the command (FTC_FMU_DIR, say)."""
+    path = path or spec_file(tmp_path, text)
     out = tmp_path / "out"
     r = subprocess.run(
-        [*SWEEP, str(path), "--out", str(out), *args], capture_output=True, text=True, timeout=120, cwd=tmp_path
+        [*SWEEP, str(path), "--out", str(out), *args],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        cwd=tmp_path,
+        env={**os.environ, **(env or {})},
     )
     assert r.returncode == 2, r.stdout + r.stderr
     assert r.stdout == "" and r.stderr.count("\n") == 1, r.stderr
@@ -345,3 +355,68 @@ def test_a_preset_file_that_is_not_a_parameter_set_or_holds_nan_is_refused(tmp_p
         f"grid.preset: the preset {tmp_path / 'nan.ssv'} sets controller.kp = nan is not a finite number; "
         "controller.kp takes finite Reals >= 0: give one of those"
     )
+
+
+# ------------------------------------------------------------------------------------------------
+# Hostile input, round 3 (issue 23, item 12): every input keeps the promise, one line and exit 2
+# ------------------------------------------------------------------------------------------------
+
+
+def test_a_robot_name_too_long_for_a_file_name_is_one_line_at_robot(tmp_path):
+    why = refused(tmp_path, f'robot = "{"A" * 5000}"\n', "--check")
+    assert why.startswith("robot: a robot name of 5000 characters makes FMU file names longer than the 255"), why
+    assert "at most 241 characters" in why, why
+
+
+def test_a_truncated_robot_fmu_is_one_line_at_robot_with_the_command_that_packages_it_again(tmp_path):
+    fmus = tmp_path / "fmu"
+    fmus.mkdir()
+    data = (packaged.FMU_DIR / "UR5ClosedLoop.fmu").read_bytes()
+    (fmus / "UR5ClosedLoop.fmu").write_bytes(data[: len(data) // 3])
+    for role in ("Controller", "Plant"):
+        shutil.copy(packaged.FMU_DIR / f"UR5{role}.fmu", fmus)
+    why = refused(tmp_path, 'robot = "UR5"\n', env={"FTC_FMU_DIR": str(fmus)})
+    assert why.startswith(f"robot: {fmus / 'UR5ClosedLoop.fmu'}: the FMU is not a zip archive"), why
+    assert why.endswith(
+        "package it again with `cargo run --release --bin package -- --urdf FILE --name UR5` (FILE: its URDF)"
+    )
+
+
+def test_a_paper_fmu_that_is_no_fmu_is_one_line_at_fmu(tmp_path):
+    fmus = tmp_path / "fmu"
+    fmus.mkdir()
+    (fmus / "ArmClosedLoop.fmu").write_bytes(b"PK\x03\x04 torn")
+    why = refused(tmp_path, GOOD, env={"FTC_FMU_DIR": str(fmus)})
+    assert why.startswith(f"fmu: {fmus / 'ArmClosedLoop.fmu'}: the FMU is not a zip archive"), why
+    assert why.endswith("package it again with `cargo run --release --bin package`"), why
+
+
+def test_an_fmu_holding_a_member_that_escapes_is_one_line(tmp_path):
+    fmus = tmp_path / "fmu"
+    fmus.mkdir()
+    with zipfile.ZipFile(packaged.CLOSED_LOOP) as src, zipfile.ZipFile(fmus / "ArmClosedLoop.fmu", "w") as out:
+        for info in src.infolist():
+            out.writestr(info, src.read(info))
+        out.writestr("../../../escaped", b"x")
+    why = refused(tmp_path, GOOD, env={"FTC_FMU_DIR": str(fmus)})
+    assert why.startswith("fmu: ") and "member '../../../escaped' is refused" in why, why
+
+
+def test_a_spec_that_is_a_fifo_is_one_line_at_once(tmp_path):
+    fifo = tmp_path / "spec.toml"
+    os.mkfifo(fifo)
+    assert refused(tmp_path, None, "--check", path=fifo) == "the spec is not a regular file"
+
+
+def test_a_spec_that_is_not_utf8_is_one_line(tmp_path):
+    path = tmp_path / "latin1.toml"
+    path.write_bytes('description = "Regelgüte"\n'.encode("latin-1"))
+    assert refused(tmp_path, None, "--check", path=path) == "the spec is not UTF-8 text (byte 21): TOML is UTF-8"
+
+
+def test_a_spec_beyond_the_size_cap_is_one_line_without_being_read(tmp_path):
+    path = tmp_path / "huge.toml"
+    with path.open("wb") as f:
+        f.truncate((64 << 20) + 1)  # sparse: nothing to read, the size alone refuses it
+    why = refused(tmp_path, None, "--check", path=path)
+    assert why == f"the spec has {(64 << 20) + 1} bytes, more than the 64 MiB a spec takes", why
