@@ -1,5 +1,5 @@
 """The closed loop as an SSP 1.0 system, written by `cargo run --release --bin package`
-(src/bin/package/ssp.rs) to target/ssp/:
+(src/bin/package/ssp.rs) to target/ssp/ (ftc.paths.ssp_dir()):
 
 - ArmLoop.ssp: SystemStructure.ssd (the components `controller` and `plant`, the connections
   plant.q[i] -> controller.q[i] and controller.tau[i] -> plant.tau[i], the default experiment
@@ -21,7 +21,11 @@ Each master chooses a set its own way, and so does each function here:
 (OMSimulator, which is not on PyPI, applies every binding: `OMSimulator --stopTime=30
 ArmLoop_case2.ssp`.) A set is checked against the FMUs before anything runs (`load_parameter_set`:
 an unknown variable, a wrong type or an out-of-range value is a ValueError naming the set, the
-variable and the component).
+variable and the component). Before that the archive itself is checked whole, its components'
+FMUs included (ftc.archive.check_ssp: member names, links, sizes, sources inside the archive, no
+nested SSP), and read with fmpy's read_ssd and read_ssv; nothing is unpacked from one that fails.
+The SSP defaults to ArmLoop.ssp of ftc.paths.ssp_dir() (FTC_SSP_DIR); a robot's <NAME>Loop.ssp
+runs alike, with its joint count.
 
 fmpy's SSP master, libcosim and ecos hand over connected values only after every component has
 stepped (Jacobi): the torque the plant applies over [t_k, t_k+1) was computed from q(t_k-1).
