@@ -16,6 +16,7 @@ def rmse():
     }
 
 
+@pytest.mark.slow  # Table 2's six runs again (test_table2_unchanged.py holds them bit for bit in the fast tier)
 @pytest.mark.parametrize("case", [1, 2])
 def test_every_rmse_within_25_percent_of_table_2(rmse, case):
     for law, paper in PAPER_TABLE2[case].items():
@@ -26,6 +27,7 @@ def test_every_rmse_within_25_percent_of_table_2(rmse, case):
             )
 
 
+@pytest.mark.slow  # the same six runs
 @pytest.mark.parametrize("case", [1, 2])
 def test_ordering_and_the_compensators_gain(rmse, case):
     r = rmse[case]

@@ -149,7 +149,15 @@ def test_outputs_depend_on_the_inputs_fmi2_says_and_the_plants_on_none(model):
         assert {"q", "kp", "time"} <= listed, listed
 
 
-@pytest.mark.parametrize("case, law", [(c, law) for c in packaged.CASES for law in packaged.LAWS])
+# Case 2 under the proposed law in the fast tier; the other five runs of Table 2 in the slow one.
+TABLE2 = [
+    pytest.param(c, law, marks=() if (c, law) == (2, "Proposed") else pytest.mark.slow)
+    for c in packaged.CASES
+    for law in packaged.LAWS
+]
+
+
+@pytest.mark.parametrize("case, law", TABLE2)
 def test_table2_through_fmi3_is_bit_identical_to_fmi2(case, law):
     fault = packaged.CASES[case]
     r3 = master.closed_loop(law=law, fault=fault, controller_fmu=packaged.CONTROLLER3, plant_fmu=packaged.PLANT3)

@@ -48,6 +48,16 @@ def copy_with(source: Path, target: Path, replace: dict | None = None, extra: li
     return target
 
 
+def small_fmu(path: Path, extra: list | None = None) -> Path:
+    """An FMU that is the plant's modelDescription.xml alone (and `extra`): what ftc reads of an FMU
+    before anything runs, at a fraction of the bytes to write and check."""
+    with zipfile.ZipFile(packaged.PLANT) as src, zipfile.ZipFile(path, "w") as out:
+        out.writestr(src.getinfo("modelDescription.xml"), src.read("modelDescription.xml"))
+        for name, data in extra or []:
+            out.writestr(name, data)
+    return path
+
+
 def entry(name: str, mode: int | None = None) -> zipfile.ZipInfo:
     info = zipfile.ZipInfo(name, date_time=(1980, 1, 1, 0, 0, 0))
     if mode is not None:
@@ -150,7 +160,7 @@ def test_a_link_or_special_file_entry_is_refused(tmp_path, nothing_runs, mode, w
     crafted = copy_with(PER_SET, tmp_path / "link.ssp", extra=[(entry("resources/passwd", mode), b"/etc/passwd")])
     with pytest.raises(ValueError, match=f"member 'resources/passwd' is refused: {why}"):
         ssp.simulate_libcosim(crafted)
-    fmu = copy_with(packaged.PLANT, tmp_path / "ArmPlant.fmu", extra=[(entry("resources/x", mode), b"/etc/passwd")])
+    fmu = small_fmu(tmp_path / "ArmPlant.fmu", extra=[(entry("resources/x", mode), b"/etc/passwd")])
     with pytest.raises(ValueError, match=f"member 'resources/x' is refused: {why}"):
         master.closed_loop(plant_fmu=fmu, stop_time=0.01)
 
@@ -271,16 +281,16 @@ def test_an_ssd_deflate_bomb_is_refused_before_it_is_inflated(tmp_path):
 
 
 def test_every_cap_is_checked_on_the_declared_sizes(tmp_path, nothing_runs):
-    fmu = copy_with(packaged.PLANT, tmp_path / "ArmPlant.fmu", extra=[("resources/big.bin", b"x" * 100)])
+    fmu = small_fmu(tmp_path / "ArmPlant.fmu", extra=[("resources/big.bin", b"x" * 100)])
     declare_size(fmu, "resources/big.bin", archive.MAX_MEMBER_BYTES + 1)
     with pytest.raises(ValueError, match=r"member 'resources/big\.bin' inflates to 1 GiB, more than 1 GiB"):
         master.closed_loop(plant_fmu=fmu, stop_time=0.01)
-    two = copy_with(packaged.PLANT, tmp_path / "Two.fmu", extra=[("a.bin", b"x"), ("b.bin", b"y")])
+    two = small_fmu(tmp_path / "Two.fmu", extra=[("a.bin", b"x"), ("b.bin", b"y")])
     declare_size(two, "a.bin", archive.MAX_MEMBER_BYTES)
     declare_size(two, "b.bin", archive.MAX_MEMBER_BYTES)
     with pytest.raises(ValueError, match=r"inflates to more than 2 GiB in all"):
         archive.check_fmu(two)
-    xml = copy_with(packaged.PLANT, tmp_path / "Xml.fmu")
+    xml = small_fmu(tmp_path / "Xml.fmu")
     declare_size(xml, "modelDescription.xml", archive.MAX_XML_BYTES + 1)
     with pytest.raises(ValueError, match=r"member 'modelDescription\.xml' inflates to 16 MiB, more than the 16 MiB"):
         archive.model_description(xml)
@@ -288,15 +298,16 @@ def test_every_cap_is_checked_on_the_declared_sizes(tmp_path, nothing_runs):
 
 def test_an_archive_of_too_many_members_is_refused(tmp_path, nothing_runs):
     many = [(f"resources/{i}", b"") for i in range(archive.MAX_MEMBERS)]
-    crafted = copy_with(packaged.PLANT, tmp_path / "Many.fmu", extra=many)
-    with pytest.raises(ValueError, match=rf"Many\.fmu: 10\d\d\d members, more than the {archive.MAX_MEMBERS} ftc"):
+    crafted = small_fmu(tmp_path / "Many.fmu", extra=many)
+    cap = archive.MAX_MEMBERS
+    with pytest.raises(ValueError, match=rf"Many\.fmu: {cap + 1} members, more than the {cap} ftc unpacks"):
         master.Slave(crafted, "many")
 
 
 def test_a_member_that_lies_about_its_size_is_cut_short_and_refused(tmp_path, nothing_runs):
     """Python's reader stops at the declared size, so a member whose data inflates past it fails
     its CRC: refused as damaged, never read whole."""
-    crafted = copy_with(packaged.PLANT, tmp_path / "Lies.fmu", extra=[("resources/lies.bin", b"z" * 1_000_000)])
+    crafted = small_fmu(tmp_path / "Lies.fmu", extra=[("resources/lies.bin", b"z" * 1_000_000)])
     declare_size(crafted, "resources/lies.bin", 10)
     with pytest.raises(ValueError, match=r"member 'resources/lies\.bin' is damaged .*: write the archive again"):
         master.closed_loop(plant_fmu=crafted, stop_time=0.01)
@@ -358,7 +369,7 @@ def test_a_fifo_is_refused_at_once_not_read(tmp_path, nothing_runs):
 
 
 def test_a_zip_slip_member_of_an_fmu_is_refused_before_fmpy_unpacks_it(tmp_path, nothing_runs):
-    crafted = copy_with(packaged.PLANT, tmp_path / "ArmPlant.fmu", extra=[("../../escaped", b"x")])
+    crafted = small_fmu(tmp_path / "ArmPlant.fmu", extra=[("../../escaped", b"x")])
     with pytest.raises(ValueError, match=r"member '\.\./\.\./escaped' is refused"):
         master.closed_loop(plant_fmu=crafted, stop_time=0.01)
 

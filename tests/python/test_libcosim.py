@@ -34,6 +34,7 @@ def test_controller_alone_under_libcosim_reports_the_reference():
     assert np.allclose([values["q_des[1]"], values["q_des[2]"]], xd, atol=1e-12)
 
 
+@pytest.mark.slow  # a study over many runs of 30 s (scripts/test.sh runs it; `-m "not slow"` skips it)
 @pytest.mark.parametrize("preset", [None, "balanced"])
 def test_under_libcosim_input_delay_1_recovers_the_gauss_seidel_accuracy(preset):
     """libcosim sets the Integer selectors (law, fault, input_delay) and transfers values after

@@ -113,11 +113,25 @@ def test_no_module_finds_files_from_where_the_package_lies():
     assert not offenders, offenders
 
 
+# `python -m ftc.studies.<name> --help` for each study, in one interpreter (runpy runs a module as -m does).
+HELP = """
+import runpy, sys
+for study in ("reproduce", "tuning", "robots", "survey"):
+    sys.argv = [f"ftc.studies.{study}", "--help"]
+    try:
+        runpy.run_module(f"ftc.studies.{study}", run_name="__main__", alter_sys=True)
+    except SystemExit as e:
+        assert e.code == 0, (study, e.code)
+    else:
+        raise AssertionError(f"{study}: --help did not exit")
+"""
+
+
 def test_python_holds_the_package_alone_and_the_studies_run_as_modules():
     assert sorted(p.name for p in (ROOT / "python").iterdir() if p.name != "__pycache__") == ["ftc"]
-    for study in ("reproduce", "tuning", "robots", "survey"):
-        r = subprocess.run([sys.executable, "-m", f"ftc.studies.{study}", "--help"], capture_output=True, text=True)
-        assert r.returncode == 0 and "usage:" in r.stdout, (study, r.stderr)
+    r = subprocess.run([sys.executable, "-c", HELP], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.count("usage:") == 4, r.stdout
 
 
 def test_the_declared_dependencies_take_the_pinned_versions():

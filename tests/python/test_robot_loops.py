@@ -1,4 +1,4 @@
-"""The paper's controller on the UR5 and the Panda in closed loop through fmpy (python/robots.py),
+"""The paper's controller on the UR5 and the Panda in closed loop through fmpy (ftc.studies.robots),
 in shorter runs than results/robots.md (6 s, the abrupt fault on joints 2 and 3 from 2 s):
 every law tracks fault-free; under the fault the RMSE orders CTC >> CTC-ESO > proposed as in the
 paper's Table 2; a 30 % unmodelled payload, with the default gains and with the balanced preset,
@@ -8,6 +8,8 @@ import numpy as np
 import pytest
 
 from ftc.studies import robots
+
+pytestmark = pytest.mark.slow  # the robots study in short: 26 loops of 6 s on 6 and 7 joints
 
 STOP, FAULT = 6.0, 2.0
 

@@ -160,6 +160,7 @@ def paper_reference():
     return tuning.mean_over_seeds("paper", "Proposed")
 
 
+@pytest.mark.slow  # a study over many runs of 30 s (scripts/test.sh runs it; `-m "not slow"` skips it)
 @pytest.mark.parametrize("preset", list(tuning.ACCEPTANCE))
 def test_presets_meet_their_accuracy_and_noise_targets(preset, paper_reference):
     rmse, noise = tuning.mean_over_seeds(preset, "Proposed")
@@ -168,6 +169,7 @@ def test_presets_meet_their_accuracy_and_noise_targets(preset, paper_reference):
     assert noise / paper_reference[1] <= n_max, noise / paper_reference[1]
 
 
+@pytest.mark.slow  # a study over many runs of 30 s (scripts/test.sh runs it; `-m "not slow"` skips it)
 @pytest.mark.parametrize("preset", packaged.PRESETS)
 def test_no_preset_diverges_under_payload_or_delay(preset):
     for plant, delay in (({**tuning.noisy(1), "m2": 1.95}, 0), (tuning.noisy(1), 1)):
