@@ -35,3 +35,25 @@ def robot_fmus():
     if missing:
         pytest.fail("not packaged: run " + " and ".join(f"`{robots.packaging_command(a)}`" for a in missing))
     return robots.ARMS
+
+
+@pytest.fixture
+def nothing_runs(monkeypatch):
+    """Fails the test if an FMU is instantiated or unpacked, or a host (fmpy's SSP master, libcosim,
+    ecos) started: for refusals that must come before anything runs."""
+    import fmpy
+    import fmpy.fmi2
+    import fmpy.ssp.simulation
+    from libcosimpy.CosimExecution import CosimExecution
+
+    from ftc import ecos
+
+    def ran(*args, **kwargs):
+        raise AssertionError("something ran or was unpacked")
+
+    monkeypatch.setattr(fmpy.ssp.simulation, "simulate_ssp", ran)
+    monkeypatch.setattr(fmpy.ssp.simulation, "extract", ran)
+    monkeypatch.setattr(fmpy, "extract", ran)
+    monkeypatch.setattr(fmpy.fmi2.FMU2Slave, "instantiate", ran)
+    monkeypatch.setattr(CosimExecution, "from_ssp_file", ran)
+    monkeypatch.setattr(ecos, "load", ran)

@@ -91,25 +91,6 @@ def declare_size(path: Path, member: str, size: int) -> None:
     raise KeyError(member)
 
 
-@pytest.fixture
-def nothing_runs(monkeypatch):
-    """Fails the test if an FMU is instantiated, unpacked or a host started."""
-    import fmpy
-    import fmpy.fmi2
-    import fmpy.ssp.simulation
-    from libcosimpy.CosimExecution import CosimExecution
-
-    def ran(*args, **kwargs):
-        raise AssertionError("something ran or was unpacked")
-
-    monkeypatch.setattr(fmpy.ssp.simulation, "simulate_ssp", ran)
-    monkeypatch.setattr(fmpy.ssp.simulation, "extract", ran)
-    monkeypatch.setattr(fmpy, "extract", ran)
-    monkeypatch.setattr(fmpy.fmi2.FMU2Slave, "instantiate", ran)
-    monkeypatch.setattr(CosimExecution, "from_ssp_file", ran)
-    monkeypatch.setattr(ecos, "load", ran)
-
-
 # ------------------------------------------------------------------------------------------------
 # Item 8: zip-slip through libcosim
 # ------------------------------------------------------------------------------------------------

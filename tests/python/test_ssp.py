@@ -304,21 +304,6 @@ def crafted(tmp_path: Path, parameters: str) -> Path:
     return copy
 
 
-@pytest.fixture
-def nothing_runs(monkeypatch):
-    """Fails the test if an FMU is instantiated or a master started."""
-    import fmpy.fmi2
-    import fmpy.ssp.simulation
-    from libcosimpy.CosimExecution import CosimExecution
-
-    def ran(*args, **kwargs):
-        raise AssertionError("something ran")
-
-    monkeypatch.setattr(fmpy.ssp.simulation, "simulate_ssp", ran)
-    monkeypatch.setattr(fmpy.fmi2.FMU2Slave, "instantiate", ran)
-    monkeypatch.setattr(CosimExecution, "from_ssp_file", ran)
-
-
 def test_a_set_naming_an_unknown_variable_is_refused_before_anything_runs(tmp_path, nothing_runs):
     copy = crafted(tmp_path, '<ssv:Parameter name="controller.no_such_gain"><ssv:Real value="1"/></ssv:Parameter>')
     pattern = r"parameter set 'crafted'.*'no_such_gain'.*'controller'"
