@@ -1,9 +1,9 @@
-"""Scenario sweeps (ftc.sweep) on real Dask clusters: a small sweep through scripts/sweep.sh,
-Ctrl-C and a killed process with --resume, --resume over damaged parts, a worker killed by its
-pid, a `dask scheduler` with two `dask worker` processes on 127.0.0.1 (one of them killed
-mid-sweep), an unanswering scheduler, and sweeps/tuning.toml against ftc.studies.tuning's own loop. Every
-process a test starts is ended by the test, by its pid, when the test fails too. The spec's
-checks are in test_sweep_specs.py (no cluster)."""
+"""Scenario sweeps (ftc.sweep) on real Dask clusters: a small sweep end to end on the FMUs
+scripts/test.sh packaged before, Ctrl-C and a killed process with --resume, --resume over damaged
+parts, a worker killed by its pid, a `dask scheduler` with two `dask worker` processes on
+127.0.0.1 (one of them killed mid-sweep), an unanswering scheduler, and sweeps/tuning.toml against
+ftc.studies.tuning's own loop. Every process a test starts is ended by the test, by its pid, when
+the test fails too. The spec's checks are in test_sweep_specs.py (no cluster)."""
 
 from __future__ import annotations
 
@@ -124,7 +124,7 @@ seed = 7
 
 
 # ------------------------------------------------------------------------------------------------
-# A small sweep end to end, through scripts/sweep.sh
+# A small sweep end to end, on the FMUs packaged before (no test runs cargo)
 # ------------------------------------------------------------------------------------------------
 
 
@@ -152,7 +152,8 @@ fixed = { "controller.observer_form" = 2, "controller.omega_o" = 2500.0 }
     )
     out = tmp_path / "out"
     r = subprocess.run(
-        ["bash", str(ROOT / "scripts" / "sweep.sh"), str(path), "--out", str(out)],
+        SWEEP + [str(path), "--out", str(out)],
+        cwd=ROOT,
         capture_output=True,
         text=True,
         timeout=300,
