@@ -31,7 +31,9 @@ HEADINGS = {
     "study": "## The plant's default accuracy (examples/integrator_study.rs)",
     "sweep": "## Sweeps: thousands of closed-loop runs on Dask (bench/sweep.py)",
 }
-CONTROLLER_TARGET, PLANT_TARGET, DYNAMICS_TARGET, ROBOT_CONTROLLER_TARGET = 1.5, 1.2, 1.5, 1.3
+CONTROLLER_TARGET, PLANT_TARGET, DYNAMICS_TARGET, ROBOT_CONTROLLER_TARGET = 1.3, 1.2, 1.5, 1.2
+# Our controller FMU cycle against the C peer's (bench/peer_fmu/peer.c): no slower.
+PEER_TARGET = 1.0
 
 
 def median_ns(group: str, name: str) -> float:
@@ -60,32 +62,81 @@ def last_json(path: Path) -> dict:
     return json.loads(path.read_text().strip().splitlines()[-1])
 
 
+def thousands(n: int) -> str:
+    """20000 as 20 000."""
+    return f"{n:,}".replace(",", " ")
+
+
 def verdict(ok: bool) -> str:
     return "met" if ok else "**missed**"
 
 
-def steps_section(measured: str, c_step: dict, robot: dict) -> list[str]:
+def steps_section(measured: str, cycles: dict, robot: dict) -> list[str]:
     c_core, c_plain, c_fmu = (median_ns("controller", n) for n in ("core_step", "plain_step", "fmu_cycle"))
     p_core, p_fmu = median_ns("plant", "core_step"), median_ns("plant", "fmu_cycle")
     l1, l2 = median_ns("closed_loop", "core_30s_case1"), median_ns("closed_loop", "core_30s_case2")
-    c_plain_c = c_step["plain_c_step_ns"]
-    c_ratio, p_ratio, abstraction = c_fmu / c_plain_c, p_fmu / p_core, c_core / c_plain
+    plain_c, peer, ours = cycles["plain_c_ns"], cycles["peer_ns"], cycles["ours_ns"]
+    c_ratio, peer_ratio, p_ratio = ours / plain_c, ours / peer, p_fmu / p_core
     r_ratio, rp_ratio = robot["controller_ratio"], robot["plant_ratio"]
+    count = {k: v["per_cycle"] for k, v in cycles["instructions"].items()}
     lines = [
         measured,
         "",
+        "The controller's cycle three ways in one process, by one loop (bench/peer_fmu/cycles.c, medians of",
+        f"{cycles['repeats']} interleaved repeats of {thousands(cycles['steps_per_repeat'])} cycles; bench/fmu_cycles.py): the",
+        "plain C step, a C peer FMU with a",
+        "plain Reference-FMUs-style FMI 2.0 layer (bench/peer_fmu/peer.c: one instance struct, a state mask,",
+        "a switch over value references, outputs computed on the first read), and the packaged",
+        "ArmController FMU; both FMUs are loaded with dlopen and cycled through their C ABI (`fmi2SetReal` q,",
+        f"`fmi2GetReal` tau, `fmi2DoStep`). The three give the same torques bit for bit ({cycles['checked_samples']}",
+        "samples, checked before timing).",
+        "",
         "| what | median | ratio | target |",
         "|---|---|---|---|",
-        f"| controller step in plain C: the same arithmetic (bench/plain_step.c, gcc -O2) | {c_plain_c:.0f} ns | 1 | |",
-        f"| controller step written out by hand in Rust: scalars, no traits (benches/steps.rs, `plain`) | {c_plain:.0f} ns | {c_plain / c_plain_c:.2f} | |",
-        f"| controller core step (law + one observer step, src/core) | {c_core:.0f} ns | {c_core / c_plain_c:.2f} | core / plain Rust = {abstraction:.2f} |",
-        f"| controller FMU cycle (`fmi2SetReal` q, `fmi2GetReal` tau, `fmi2DoStep`) | {c_fmu:.0f} ns | {c_ratio:.2f} | ≤ {CONTROLLER_TARGET} × C: {verdict(c_ratio <= CONTROLLER_TARGET)} |",
+        f"| controller step in plain C (bench/peer_fmu/controller_math.h, gcc -O2) | {plain_c:.0f} ns | 1 | |",
+        f"| C peer FMU cycle (bench/peer_fmu/peer.c, gcc -O2) | {peer:.0f} ns | {peer / plain_c:.2f} | |",
+        f"| our controller FMU cycle (target/fmu/ArmController.fmu) | {ours:.0f} ns | {c_ratio:.2f} | "
+        f"≤ {CONTROLLER_TARGET} × C: {verdict(c_ratio <= CONTROLLER_TARGET)}; ours / peer = {peer_ratio:.2f}, "
+        f"≤ {PEER_TARGET}: {verdict(peer_ratio <= PEER_TARGET)} |",
+        "",
+        "Instructions per cycle (callgrind, `--toggle-collect` on the loop of "
+        f"{thousands(cycles['counted_cycles'])} cycles after 16 of warm-up; deterministic, unlike the times on a shared machine):",
+        "",
+        "| what | instructions per cycle | ratio |",
+        "|---|---|---|",
+        f"| plain C step | {count['plain']:.0f} | 1 |",
+        f"| C peer FMU cycle | {count['peer']:.0f} | {count['peer'] / count['plain']:.2f} |",
+        f"| our controller FMU cycle | {count['ours']:.0f} | {count['ours'] / count['plain']:.2f} "
+        f"(ours / peer = {count['ours'] / count['peer']:.2f}) |",
+        "",
+        "Where our cycle's instructions go (callgrind, exclusive, per cycle):",
+        "",
+        "| function | instructions per cycle |",
+        "|---|---|",
+    ]
+    lines += [f"| `{f['function']}` | {f['per_cycle']:.0f} |" for f in cycles["instructions"]["ours"]["top"]]
+    lines += [
+        "",
+        "Criterion medians (benches/steps.rs) of the same run: the core and the plant, and our FMU called",
+        "from Rust (the rlib linked in, no dlopen):",
+        "",
+        "| what | median | ratio | target |",
+        "|---|---|---|---|",
+        f"| controller step written out by hand in Rust: scalars, no traits (`plain`) | {c_plain:.0f} ns | "
+        f"{c_plain / plain_c:.2f} × C | |",
+        f"| controller core step (law + one observer step, src/core) | {c_core:.0f} ns | {c_core / plain_c:.2f} × C | "
+        f"core / plain Rust = {c_core / c_plain:.2f} |",
+        f"| controller FMU cycle from Rust (`fmu_cycle`) | {c_fmu:.0f} ns | {c_fmu / plain_c:.2f} × C | |",
         f"| plant core step (1 ms, default accuracy) | {p_core / 1e3:.2f} µs | 1 | |",
-        f"| plant FMU cycle (`fmi2SetReal` tau, `fmi2DoStep`, `fmi2GetReal` q, q̇) | {p_fmu / 1e3:.2f} µs | {p_ratio:.2f} | ≤ {PLANT_TARGET}: {verdict(p_ratio <= PLANT_TARGET)} |",
+        f"| plant FMU cycle (`fmi2SetReal` tau, `fmi2DoStep`, `fmi2GetReal` q, q̇) | {p_fmu / 1e3:.2f} µs | {p_ratio:.2f} | "
+        f"≤ {PLANT_TARGET}: {verdict(p_ratio <= PLANT_TARGET)} |",
         f"| UR5 controller core step (law + one observer step on Chain<6>) | {robot['controller_core_ns'] / 1e3:.2f} µs | 1 | |",
-        f"| UR5 controller FMU cycle (q and the reference in one `fmi2SetReal`, `fmi2GetReal` tau, `fmi2DoStep`) | {robot['controller_fmu_ns'] / 1e3:.2f} µs | {r_ratio:.2f} | ≤ {ROBOT_CONTROLLER_TARGET}: {verdict(r_ratio <= ROBOT_CONTROLLER_TARGET)} |",
+        f"| UR5 controller FMU cycle (q and the reference in one `fmi2SetReal`, `fmi2GetReal` tau, `fmi2DoStep`) | "
+        f"{robot['controller_fmu_ns'] / 1e3:.2f} µs | {r_ratio:.2f} | ≤ {ROBOT_CONTROLLER_TARGET}: "
+        f"{verdict(r_ratio <= ROBOT_CONTROLLER_TARGET)} |",
         f"| UR5 plant core step (1 ms) | {robot['plant_core_ns'] / 1e3:.2f} µs | 1 | |",
-        f"| UR5 plant FMU cycle | {robot['plant_fmu_ns'] / 1e3:.2f} µs | {rp_ratio:.2f} | ≤ {PLANT_TARGET}: {verdict(rp_ratio <= PLANT_TARGET)} |",
+        f"| UR5 plant FMU cycle | {robot['plant_fmu_ns'] / 1e3:.2f} µs | {rp_ratio:.2f} | ≤ {PLANT_TARGET}: "
+        f"{verdict(rp_ratio <= PLANT_TARGET)} |",
         f"| paper's 30 s closed loop on the core, case 1 (proposed) | {l1 / 1e6:.1f} ms | | |",
         f"| paper's 30 s closed loop on the core, case 2 (proposed) | {l2 / 1e6:.1f} ms | | |",
         "",
@@ -209,7 +260,7 @@ def main():
     p.add_argument("--loop", type=Path)
     p.add_argument("--pinocchio", type=Path, help="bench/pinocchio_dynamics.py's results (JSON)")
     p.add_argument("--sweep", type=Path, help="bench/sweep.py's results (JSON)")
-    p.add_argument("--c-step", type=Path, help="bench/plain_step.c's result (JSON)")
+    p.add_argument("--cycles", type=Path, help="bench/fmu_cycles.py's result (JSON)")
     p.add_argument("--robot", type=Path, help="examples/robot_cycle.rs's result (JSON)")
     p.add_argument(
         "--update", help="comma-separated sections to rewrite (" + ", ".join(HEADINGS) + "); the others are kept"
@@ -218,7 +269,7 @@ def main():
     a = p.parse_args()
 
     inputs = {"study": a.study, "memory": a.memory, "importers": a.loop, "dynamics": a.pinocchio, "sweep": a.sweep}
-    inputs["steps"] = a.c_step and a.robot
+    inputs["steps"] = a.cycles and a.robot
     if a.update:
         chosen = [s.strip() for s in a.update.split(",")]
         unknown = [s for s in chosen if s not in HEADINGS]
@@ -231,12 +282,12 @@ def main():
         p.error(
             "no input for "
             + ", ".join(missing)
-            + " (--study, --memory, --loop, --pinocchio, --sweep, --c-step and --robot)"
+            + " (--study, --memory, --loop, --pinocchio, --sweep, --cycles and --robot)"
         )
 
     measured = f"Measured {datetime.date.today().isoformat()} on {machine()}, in one run of `{a.run}`."
     build = {
-        "steps": lambda: steps_section(measured, last_json(a.c_step), last_json(a.robot)),
+        "steps": lambda: steps_section(measured, last_json(a.cycles), last_json(a.robot)),
         "dynamics": lambda: dynamics_section(measured, json.loads(a.pinocchio.read_text().strip().splitlines()[-1])),
         "importers": lambda: importers_section(measured, json.loads(a.loop.read_text().strip().splitlines()[-1])),
         "memory": lambda: memory_section(measured, a.memory.read_text()),

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Benchmarks: criterion (core steps against FMU cycles, the 30 s loop on the core, the chain
-# dynamics of UR5 and Panda), pinocchio on the same URDFs, the integrator study, memory, the
+# dynamics of UR5 and Panda), the controller FMU cycle beside plain C and a C peer FMU (time and
+# callgrind instructions), pinocchio on the same URDFs, the integrator study, memory, the
 # 30 s run through fmpy, libcosim and plain Python, and the throughput of a 10 000-run sweep on
 # Dask against cores / (the 30 s loop on the core). Writes bench/RESULTS.md. Takes about ten
 # minutes; run it on an otherwise idle machine.
@@ -18,17 +19,17 @@ want() { [ ${#sections[@]} -eq 0 ] || [[ " ${sections[*]} " == *" $1 "* ]]; }
 source scripts/setup.sh
 out=$(mktemp -d)
 report=()
-if want importers || want sweep; then
+if want steps || want importers || want sweep; then
   cargo run --release --bin package
 fi
 if want steps; then
   cargo bench --bench steps
-  # The yardstick of the controller FMU cycle: the same arithmetic in plain C, in this run.
-  gcc -O2 -o "$out/plain_step" bench/plain_step.c -lm
-  "$out/plain_step" > "$out/c_step.json"
+  # The controller FMU cycle as users get it (target/fmu/ArmController.fmu, through dlopen and its
+  # C ABI) beside the plain C step and a C peer FMU, timed and counted with callgrind in one process.
+  .venv/bin/python bench/fmu_cycles.py --json "$out/cycles.json"
   robots=.venv/lib/python3.11/site-packages/cmeel.prefix/share/example-robot-data/robots
   cargo run --release --quiet --example robot_cycle -- "$robots/ur_description/urdf/ur5_robot.urdf" > "$out/robot.json"
-  report+=(--c-step "$out/c_step.json" --robot "$out/robot.json")
+  report+=(--cycles "$out/cycles.json" --robot "$out/robot.json")
 elif want sweep; then
   # The sweep's limit is criterion's closed_loop/core_30s_case2.
   cargo bench --bench steps -- closed_loop/core_30s_case2
