@@ -1,9 +1,13 @@
 """Sweep throughput, measured in one run: N runs of the paper's 30 s case 2 (proposed law, abrupt
 fault, no noise) as a sweep on ArmClosedLoop.fmu (ftc.sweep, a LocalCluster of one
 worker per core, one doStep of 30 s per run, the metrics from the FMU's monitor), against the
-limit cores / t_core, t_core being the same 30 s loop on the Rust core (criterion's
-closed_loop/core_30s_case2, run here first). Also: each worker's resident memory over the sweep
-(from batches.jsonl), and the cost of one run on each path, single-threaded in this process.
+limit cores / t_fmu, t_fmu being that run's one 30 s fmi2DoStep alone on the same FMU, one thread
+in this process: what the closed-loop FMU allows on these cores (issue 25: the sweep reaches at
+least 0.85 of it). Where the rest goes, from batches.jsonl: the start-up before the first batch
+begins, the workers' CPU per run beside the task's own and the FMU's, the client's CPU, and the
+workers' idle time at the end. Also: the same 30 s loop on the Rust core (criterion's
+closed_loop/core_30s_case2, run here first), each worker's resident memory over the sweep, and
+the cost of one run on each path, single-threaded in this process.
 
     .venv/bin/python bench/sweep.py [--runs 10000] [--no-criterion] [--write]
 
@@ -29,7 +33,7 @@ from ftc.sweep.spec import MONITOR, load_spec
 ROOT = Path(__file__).resolve().parents[1]
 
 CRITERION = ROOT / "target" / "criterion" / "closed_loop" / "core_30s_case2" / "new" / "estimates.json"
-TARGET = 0.7
+TARGET = 0.85
 FAST = "closed loop, one 30 s doStep, metrics from its monitor"
 
 
@@ -91,6 +95,39 @@ def per_path_costs() -> dict:
             assert row["status"] == "OK", row
         out[name] = statistics.median(times)
     return out
+
+
+def fmu_alone(repeats: int = 21) -> tuple[float, float]:
+    """(wall, CPU) seconds of the run's one 30 s fmi2DoStep on ArmClosedLoop.fmu, nothing else: the
+    instance reset, set up and initialised outside the timing (medians, one thread)."""
+    fmus = {"closed_loop": str(paths.fmu("Arm", "closed_loop"))}
+    run = {
+        "run_id": "alone",
+        "index": 0,
+        "fmu": "closed_loop",
+        "stop_time": 30.0,
+        "step": 30.0,
+        "metrics": "fmu",
+        "delay": 0,
+        "fault_onset": 10.0,
+        "monitor": dict(MONITOR),
+        "settings": [("plant.fault", "Integer", 2)],
+    }
+    worker.run_one(run, fmus)  # the engine, instantiated
+    engine = worker._engine("closed_loop", (fmus["closed_loop"],))
+    inst, fmu = engine.inst, engine.inst.fmu
+    walls, cpus = [], []
+    for _ in range(repeats):
+        inst.reset()
+        fmu.setupExperiment(startTime=0.0, stopTime=30.0)
+        inst.set(run["settings"])
+        fmu.enterInitializationMode()
+        fmu.exitInitializationMode()
+        w0, c0 = time.perf_counter(), time.thread_time()
+        fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=30.0)
+        walls.append(time.perf_counter() - w0)
+        cpus.append(time.thread_time() - c0)
+    return statistics.median(walls), statistics.median(cpus)
 
 
 def engine_memory(runs: int = 10_000) -> tuple[float, float]:
@@ -155,6 +192,14 @@ def own_cpu_seconds() -> float:
     return t.user + t.system + t.children_user + t.children_system
 
 
+def client_cpu_seconds() -> float:
+    """CPU seconds of this process alone: the client, and the LocalCluster's scheduler in its thread."""
+    import psutil
+
+    t = psutil.Process().cpu_times()
+    return t.user + t.system
+
+
 def wait_for_quiet(limit: float = 0.5, patience: float = 600.0) -> float:
     """Waits (at most `patience` s) until the 1-minute load average is below `limit`; returns it."""
     end = time.monotonic() + patience
@@ -169,6 +214,7 @@ def measure(runs: int, criterion: bool, quiet: bool = True) -> dict:
         core_loop_seconds(True)  # builds the bench profile first, which takes both cores for a while
     load = wait_for_quiet() if quiet else os.getloadavg()[0]
     t_core = core_loop_seconds(criterion)
+    t_fmu, t_fmu_cpu = fmu_alone()
     costs = per_path_costs()
     engine = engine_memory()
     with tempfile.TemporaryDirectory() as tmp:
@@ -176,10 +222,11 @@ def measure(runs: int, criterion: bool, quiet: bool = True) -> dict:
         path.write_text(spec_text(runs))
         spec = load_spec(path)
         busy0, all0 = busy_jiffies()
-        own0 = own_cpu_seconds()
-        t0 = time.perf_counter()
+        own0, client0 = own_cpu_seconds(), client_cpu_seconds()
+        t0, clock0 = time.perf_counter(), time.time()
         outcome = client.run_sweep(spec, Path(tmp) / "out", progress=True, report=False)
         wall = time.perf_counter() - t0
+        client_cpu = client_cpu_seconds() - client0
         busy1, all1 = busy_jiffies()
         tick = os.sysconf("SC_CLK_TCK")
         machine_busy = (busy1 - busy0) / tick
@@ -188,19 +235,39 @@ def measure(runs: int, criterion: bool, quiet: bool = True) -> dict:
         rows = parts.read_runs(Path(tmp) / "out" / "runs.parquet")
         statuses = set(rows.column("status").to_pylist())
     assert outcome.ran == runs and statuses == {"OK"}, (outcome, statuses)
-    limit = cores / t_core
+    limit = cores / t_fmu
     done = sum(b["runs"] for b in batches)
+    pids = {b["pid"] for b in batches}
+    # Per worker: when its first batch began, and how long before the sweep's end its last one ended.
+    first_start = {pid: min(b["started"] for b in batches if b["pid"] == pid) - clock0 for pid in pids}
+    last_end = {pid: max(b["started"] + b["seconds"] for b in batches if b["pid"] == pid) - clock0 for pid in pids}
+    end = max(last_end.values())
+    start_up, end_idle = statistics.mean(first_start.values()), statistics.mean(end - e for e in last_end.values())
+    cpu_per_run = sum(b["cpu"] for b in batches) / done
+    client_per_run = client_cpu / runs
+    # What these CPU times make of the sweep where nothing else runs: the start-up and the end as
+    # measured, and every run costing a core its worker's CPU and its share of the client's.
+    idle_wall = start_up + runs * (cpu_per_run + client_per_run) / cores + end_idle + (wall - end)
     return {
         "date": datetime.date.today().isoformat(),
         "runs": runs,
         "cores": cores,
-        "workers": len({b["pid"] for b in batches}),
+        "workers": len(pids),
         "t_core_s": t_core,
+        "t_fmu_s": t_fmu,
+        "t_fmu_cpu_s": t_fmu_cpu,
         "limit_runs_per_s": limit,
+        "core_limit_runs_per_s": cores / t_core,
+        "start_up_s": start_up,
+        "end_idle_s": end_idle,
+        "idle_machine_ratio": runs * t_fmu_cpu / cores / idle_wall,
+        "after_last_batch_s": wall - end,
+        "task_cpu_per_run_s": sum(b["task_cpu"] for b in batches) / done,
+        "client_cpu_per_run_s": client_per_run,
         "wall_s": wall,
         "runs_per_s": runs / wall,
         "ratio": runs / wall / limit,
-        "cpu_per_run_s": sum(b["cpu"] for b in batches) / done,
+        "cpu_per_run_s": cpu_per_run,
         "task_wall_per_run_s": sum(b["seconds"] for b in batches) / done,
         "batch": batches[0]["runs"],
         "per_path_s": costs,
@@ -223,20 +290,34 @@ def section(r: dict) -> str:
         "",
         "| what | value |",
         "|---|---|",
-        f"| the paper's 30 s case 2 on the Rust core (criterion, closed_loop/core_30s_case2): t_core | {r['t_core_s'] * 1e3:.1f} ms |",
-        f"| limit: cores / t_core | {r['limit_runs_per_s']:.1f} runs/s |",
-        f"| sweep of {r['runs']} such runs on ArmClosedLoop.fmu, {r['workers']} workers, batches of {r['batch']}, start-up included | "
-        f"{r['wall_s']:.1f} s: **{r['runs_per_s']:.1f} runs/s** |",
+        f"| the run alone: one 30 s `fmi2DoStep` of case 2 on ArmClosedLoop.fmu, one thread: t_fmu | "
+        f"{r['t_fmu_s'] * 1e3:.1f} ms ({r['t_fmu_cpu_s'] * 1e3:.1f} ms of CPU) |",
+        f"| limit: cores / t_fmu | {r['limit_runs_per_s']:.1f} runs/s |",
+        f"| sweep of {r['runs']} such runs on ArmClosedLoop.fmu, {r['workers']} workers, batches of {r['batch']}, "
+        f"start-up included | {r['wall_s']:.1f} s: **{r['runs_per_s']:.1f} runs/s** |",
         f"| ratio to the limit | **{r['ratio']:.2f}** (target ≥ {TARGET}: {met}) |",
-        f"| CPU per run in a worker (FMU, monitor, fmi2Reset, set-up) / t_core | {r['cpu_per_run_s'] * 1e3:.1f} ms / "
-        f"{r['t_core_s'] * 1e3:.1f} ms = {r['cpu_per_run_s'] / r['t_core_s']:.2f} |",
+        f"| the same 30 s loop on the Rust core (criterion, closed_loop/core_30s_case2): t_core; cores / t_core | "
+        f"{r['t_core_s'] * 1e3:.1f} ms; {r['core_limit_runs_per_s']:.1f} runs/s (the sweep: "
+        f"{r['runs_per_s'] / r['core_limit_runs_per_s']:.2f} of it) |",
         f"| the machine's CPU in use during the sweep; of it, other processes' | {100 * r['machine_busy_share']:.0f} %; "
         f"{100 * r['others_cpu_share']:.1f} % (load average {r['load_before']:.2f} before) |",
         "",
-        "The sweep's own overhead is small: each worker spends "
-        f"{r['cpu_per_run_s'] * 1e3:.1f} ms of CPU a run against {r['task_wall_per_run_s'] * 1e3:.1f} ms of wall time in its "
-        "batches; the rest of the gap to the limit is the closed-loop FMU's own cost over the core "
-        f"({r['per_path_s'][FAST] * 1e3:.1f} ms a run, one thread, against t_core).",
+        "Where the sweep's time goes beside the runs' own (per run unless said, CPU times from the workers'",
+        "batches and this process):",
+        "",
+        "| what | value |",
+        "|---|---|",
+        f"| start-up: from the call to a worker's first batch beginning (cluster, FMUs shipped, engine), mean "
+        f"over workers | {r['start_up_s']:.2f} s |",
+        f"| a worker process's CPU per run; of it, in the task's thread (the run: reset, set-up, doStep, monitor); "
+        f"the FMU's doStep alone | {r['cpu_per_run_s'] * 1e3:.1f} ms; {r['task_cpu_per_run_s'] * 1e3:.1f} ms; "
+        f"{r['t_fmu_cpu_s'] * 1e3:.1f} ms |",
+        f"| the client's and scheduler's CPU (this process) per run | {r['client_cpu_per_run_s'] * 1e3:.2f} ms |",
+        f"| a worker's wall time per run inside its batches | {r['task_wall_per_run_s'] * 1e3:.1f} ms |",
+        f"| at the end: a worker idle after its last batch, mean; the sweep's close after the last batch | "
+        f"{r['end_idle_s']:.2f} s; {r['after_last_batch_s']:.2f} s |",
+        f"| the ratio these CPU times and the start-up and end give where nothing else runs: N t_fmu,CPU / cores "
+        f"against start-up + N (worker + client CPU per run) / cores + end | {r['idle_machine_ratio']:.2f} |",
         "",
         "One run of case 2 on each path, one thread (median):",
         "",

@@ -80,6 +80,18 @@ def probe(address: str, timeout: float) -> dict:
     return identity
 
 
+# A local worker's housekeeping, which competes with the runs for the same cores: Dask's defaults
+# check the event loop every 20 ms, sample the system every 500 ms and the worker's memory every
+# 100 ms. Against tasks that spend a second in one C call, that took 2.1 ms of the worker's CPU per
+# 30 ms run (measured: 33.2 ms of process CPU per run against 31.1 ms in the task's thread); at these
+# intervals, 0.4 ms. The memory limit is still enforced, within a second rather than 0.1 s.
+QUIET_WORKERS = {
+    "distributed.admin.tick.interval": "1s",
+    "distributed.admin.system-monitor.interval": "5s",
+    "distributed.worker.memory.monitor-interval": "1s",
+}
+
+
 def connect(scheduler: str | None, workers: int | None, timeout: float, worker_timeout: float):
     """(client, cluster or None). A scheduler that does not answer is a SweepError within `timeout`."""
     import logging
@@ -87,15 +99,19 @@ def connect(scheduler: str | None, workers: int | None, timeout: float, worker_t
     from distributed import Client, LocalCluster
 
     if scheduler is None:
+        import dask
+
         n = workers or os.cpu_count() or 1
-        cluster = LocalCluster(
-            n_workers=n,
-            threads_per_worker=1,
-            processes=True,
-            dashboard_address=None,
-            silence_logs=logging.ERROR,
-            host="127.0.0.1",
-        )
+        # The workers' nannies hand them this configuration (QUIET_WORKERS).
+        with dask.config.set(QUIET_WORKERS):
+            cluster = LocalCluster(
+                n_workers=n,
+                threads_per_worker=1,
+                processes=True,
+                dashboard_address=None,
+                silence_logs=logging.ERROR,
+                host="127.0.0.1",
+            )
         return Client(cluster), cluster
     probe(scheduler, timeout)
     try:
@@ -156,6 +172,16 @@ def prepare_out(out: Path, resume: bool, overwrite: bool) -> None:
 def default_batch(todo: int, workers: int) -> int:
     """Batches of about a second: at least 4 batches a worker, at most 32 runs."""
     return max(1, min(32, math.ceil(todo / (4 * max(workers, 1)))))
+
+
+def cut(todo: list, size: int, workers: int) -> list:
+    """The runs in batches of `size`, but the last `workers * size` in quarter batches: the workers
+    then finish within a quarter batch of each other, instead of one batch (a second) apart."""
+    tail = min(len(todo), workers * size)
+    head, small = len(todo) - tail, max(1, size // 4)
+    return [todo[i : min(i + size, head)] for i in range(0, head, size)] + [
+        todo[i : i + small] for i in range(head, len(todo), small)
+    ]
 
 
 def file_sha(path: Path) -> str:
@@ -310,7 +336,9 @@ def run_sweep(
                 f.runs = runs
                 return f
 
-            futures = [submit(todo[i : i + size]) for i in range(0, len(todo), size)]
+            # A size the spec or the caller chose is kept for every batch; the default one tapers.
+            pinned = bool(batch or spec.batch)
+            futures = [submit(runs) for runs in cut(todo, size, 0 if pinned else n_workers)]
             runs_of = {f.key: f.runs for f in futures}
             pending = as_completed(futures)
             batches_log = open(out / "batches.jsonl", "a")  # noqa: SIM115 (closed in finally)
@@ -333,7 +361,7 @@ def run_sweep(
                     status = "lost" if isinstance(exc, KilledWorker) else "exception"
                     message = f"{type(exc).__name__}: {exc}"
                     rows = [full_row(r, spec, {"status": status, "message": message}) for r in runs]
-                    res = {"worker": "", "pid": None, "rss": None, "seconds": None, "cpu": None, "task_cpu": None}
+                    res = dict.fromkeys(("pid", "rss", "started", "seconds", "cpu", "task_cpu"), None) | {"worker": ""}
                 else:
                     res = f.result()
                     rows = [full_row(by_id[r["run_id"]], spec, r) for r in res["rows"]]
@@ -343,7 +371,7 @@ def run_sweep(
                 failed += n_failed
                 done += len(rows)
                 record = {"t": time.time(), "runs": len(rows)}
-                record.update({k: res[k] for k in ("worker", "pid", "rss", "seconds", "cpu", "task_cpu")})
+                record.update({k: res[k] for k in ("worker", "pid", "rss", "started", "seconds", "cpu", "task_cpu")})
                 batches_log.write(json.dumps(record) + "\n")
                 if len(buffer) >= flush_rows or time.perf_counter() - last_flush > flush_seconds:
                     parts.write(buffer)

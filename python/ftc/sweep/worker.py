@@ -306,6 +306,7 @@ def run_batch(shas: dict, runs: list) -> dict:
         if sha not in _SHIPPED:
             raise RuntimeError(f"the FMU {role} ({sha[:12]}) was not shipped to this worker (ShipFMUs plugin missing)")
         paths[role] = _SHIPPED[sha]
+    started = time.time()  # the wall clock, comparable with the client's: when this batch began
     t0, cpu0, thread0 = time.perf_counter(), time.process_time(), time.thread_time()
     rows = [run_one(run, paths) for run in runs]
     cpu, thread = time.process_time() - cpu0, time.thread_time() - thread0
@@ -323,6 +324,7 @@ def run_batch(shas: dict, runs: list) -> dict:
         "worker": address,
         "pid": pid,
         "rss": psutil.Process().memory_info().rss,
+        "started": started,
         "seconds": time.perf_counter() - t0,
         "cpu": cpu,
         "task_cpu": thread,
