@@ -68,7 +68,7 @@ def callgrind(cycles: Path, kind: str, peer: str, ours: str, into: Path) -> dict
     )
     total = next(int(line.split()[1]) for line in out.read_text().splitlines() if line.startswith("totals:"))
     annotated = subprocess.run(
-        ["callgrind_annotate", "--threshold=99", str(out)], check=True, capture_output=True, text=True
+        ["callgrind_annotate", "--threshold=100", str(out)], check=True, capture_output=True, text=True
     ).stdout
     # Lines "  5,520,000 (32.07%)  file:function [object]"; a function inlined from two files
     # (libm's sincos) has a line for each.
@@ -79,7 +79,33 @@ def callgrind(cycles: Path, kind: str, peer: str, ours: str, into: Path) -> dict
             name = m.group(2).split(":", 1)[1].split(" [")[0]
             by_function[name] = by_function.get(name, 0) + int(m.group(1).replace(",", ""))
     top = sorted(by_function.items(), key=lambda kv: -kv[1])[:12]
-    return {"per_cycle": total / COUNTED, "top": [{"function": f, "per_cycle": ir / COUNTED} for f, ir in top]}
+    layers: dict[str, float] = {}
+    for function, ir in by_function.items():
+        layer = layer_of(function)
+        layers[layer] = layers.get(layer, 0.0) + ir / COUNTED
+    return {
+        "per_cycle": total / COUNTED,
+        "top": [{"function": f, "per_cycle": ir / COUNTED} for f, ir in top],
+        "layers": layers,
+    }
+
+
+# Our FMU's functions by where they live, for the sum per layer.
+LAYERS = [
+    ("libm: sin, cos", ("__sin", "__cos")),
+    ("the core's arithmetic (src/core)", ("ftc_fmu::core::",)),
+    ("the model's bookkeeping (src/models)", ("ftc_fmu::models::",)),
+    ("the neutral layer (src/fmu)", ("ftc_fmu::fmu::", "<ftc_fmu::fmu::")),
+    ("the FMI 2.0 shell (src/fmi2)", ("fmi2", "ftc_fmu::fmi2::")),
+    ("the bench's loop (cycles.c)", ("measured_cycles",)),
+]
+
+
+def layer_of(function: str) -> str:
+    for layer, prefixes in LAYERS:
+        if any(function.startswith(p) or f"<{p}" in function[:40] for p in prefixes):
+            return layer
+    return "other: memcpy, thread-local lookups, iterator glue"
 
 
 def main():

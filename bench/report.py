@@ -109,11 +109,16 @@ def steps_section(measured: str, cycles: dict, robot: dict) -> list[str]:
         f"| our controller FMU cycle | {count['ours']:.0f} | {count['ours'] / count['plain']:.2f} "
         f"(ours / peer = {count['ours'] / count['peer']:.2f}) |",
         "",
-        "Where our cycle's instructions go (callgrind, exclusive, per cycle):",
+        "Where our cycle's instructions go, by layer and by function (callgrind, exclusive, per cycle); the",
+        f"plain C step's arithmetic is {count['plain']:.0f} instructions with its loop, the peer's FMI layer "
+        f"{count['peer'] - count['plain']:.0f}:",
         "",
-        "| function | instructions per cycle |",
+        "| layer | instructions per cycle |",
         "|---|---|",
     ]
+    layers = sorted(cycles["instructions"]["ours"]["layers"].items(), key=lambda kv: -kv[1])
+    lines += [f"| {layer} | {ir:.0f} |" for layer, ir in layers]
+    lines += ["", "| function | instructions per cycle |", "|---|---|"]
     lines += [f"| `{f['function']}` | {f['per_cycle']:.0f} |" for f in cycles["instructions"]["ours"]["top"]]
     lines += [
         "",
