@@ -17,7 +17,7 @@ fn dependency_attributes(d: &ModelDescription, deps: &Dependencies, listed: impl
     let knowns: Vec<String> = deps
         .knowns
         .iter()
-        .filter(|&&k| d.variable(k).is_some_and(|v| listed(v.causality)))
+        .filter(|&&k| d.scalar(k).is_some_and(|v| listed(v.causality)))
         .map(|k| k.to_string())
         .collect();
     if knowns.is_empty() {
@@ -44,11 +44,17 @@ pub fn model_description(d: &ModelDescription) -> String {
         escape(&d.model_identifier)
     )
     .unwrap();
-    writeln!(x, "  <UnitDefinitions>").unwrap();
-    for unit in distinct(d.variables.iter().map(|v| v.unit.as_str())) {
-        writeln!(x, r#"    <Unit name="{}"><BaseUnit {}/></Unit>"#, escape(unit), base_unit_attributes(unit)).unwrap();
+    // No element where no variable has a unit: the schema wants at least one Unit inside, and
+    // fmusim (v0.0.39) refuses an FMU with an empty one.
+    let units = distinct(d.scalars.iter().map(|v| v.unit.as_str()));
+    if !units.is_empty() {
+        writeln!(x, "  <UnitDefinitions>").unwrap();
+        for unit in units {
+            writeln!(x, r#"    <Unit name="{}"><BaseUnit {}/></Unit>"#, escape(unit), base_unit_attributes(unit))
+                .unwrap();
+        }
+        writeln!(x, "  </UnitDefinitions>").unwrap();
     }
-    writeln!(x, "  </UnitDefinitions>").unwrap();
     writeln!(x, "  <LogCategories>").unwrap();
     for c in &CATEGORIES {
         writeln!(x, r#"    <Category name="{}" description="{}"/>"#, c.name, escape(&c.description("fmi2"))).unwrap();
@@ -64,7 +70,7 @@ pub fn model_description(d: &ModelDescription) -> String {
     )
     .unwrap();
     writeln!(x, "  <ModelVariables>").unwrap();
-    for v in &d.variables {
+    for v in &d.scalars {
         let mut attributes = String::new();
         if !v.unit.is_empty() {
             write!(attributes, r#" unit="{}""#, escape(&v.unit)).unwrap();
@@ -102,7 +108,7 @@ pub fn model_description(d: &ModelDescription) -> String {
     writeln!(x, "  </ModelVariables>").unwrap();
     writeln!(x, "  <ModelStructure>").unwrap();
     writeln!(x, "    <Outputs>").unwrap();
-    for v in d.variables.iter().filter(|v| v.causality == Causality::Output) {
+    for v in d.scalars.iter().filter(|v| v.causality == Causality::Output) {
         let deps = dependency_attributes(d, &v.dependencies, |c| c == Causality::Input);
         writeln!(x, r#"      <Unknown index="{}"{deps}/>"#, v.value_reference).unwrap();
     }
