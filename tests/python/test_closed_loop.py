@@ -3,18 +3,20 @@
 import numpy as np
 import pytest
 
+import packaged
 from ftc import master
-from ftc.reproduce import PAPER_TABLE2
+from ftc.studies.reproduce import PAPER_TABLE2
 
 
 @pytest.fixture(scope="module")
 def rmse():
     return {
-        case: {law: master.closed_loop(law=law, fault=fault).rmse() for law in master.LAWS}
-        for case, fault in master.CASES.items()
+        case: {law: master.closed_loop(law=law, fault=fault).rmse() for law in packaged.LAWS}
+        for case, fault in packaged.CASES.items()
     }
 
 
+@pytest.mark.slow  # Table 2's six runs again (test_table2_unchanged.py holds them bit for bit in the fast tier)
 @pytest.mark.parametrize("case", [1, 2])
 def test_every_rmse_within_25_percent_of_table_2(rmse, case):
     for law, paper in PAPER_TABLE2[case].items():
@@ -25,6 +27,7 @@ def test_every_rmse_within_25_percent_of_table_2(rmse, case):
             )
 
 
+@pytest.mark.slow  # the same six runs
 @pytest.mark.parametrize("case", [1, 2])
 def test_ordering_and_the_compensators_gain(rmse, case):
     r = rmse[case]

@@ -22,11 +22,11 @@ from pathlib import Path
 
 from ftc.sweep import worker
 from ftc.sweep.metrics import metric_columns
-from ftc.sweep.parts import RESULTS, Parts, scan, set_aside
+from ftc.sweep.parts import Parts, default_folder, scan, set_aside
 from ftc.sweep.progress import Progress
 from ftc.sweep.runs import Run, column_value
 from ftc.sweep.spec import Spec
-from ftc.sweep.variables import LAW_NAMES, catalogue
+from ftc.sweep.variables import catalogue, law_names
 
 
 class SweepError(RuntimeError):
@@ -80,6 +80,18 @@ def probe(address: str, timeout: float) -> dict:
     return identity
 
 
+# A local worker's housekeeping, which competes with the runs for the same cores: Dask's defaults
+# check the event loop every 20 ms, sample the system every 500 ms and the worker's memory every
+# 100 ms. Against tasks that spend a second in one C call, that took 2.1 ms of the worker's CPU per
+# 30 ms run (measured: 33.2 ms of process CPU per run against 31.1 ms in the task's thread); at these
+# intervals, 0.4 ms. The memory limit is still enforced, within a second rather than 0.1 s.
+QUIET_WORKERS = {
+    "distributed.admin.tick.interval": "1s",
+    "distributed.admin.system-monitor.interval": "5s",
+    "distributed.worker.memory.monitor-interval": "1s",
+}
+
+
 def connect(scheduler: str | None, workers: int | None, timeout: float, worker_timeout: float):
     """(client, cluster or None). A scheduler that does not answer is a SweepError within `timeout`."""
     import logging
@@ -87,15 +99,19 @@ def connect(scheduler: str | None, workers: int | None, timeout: float, worker_t
     from distributed import Client, LocalCluster
 
     if scheduler is None:
+        import dask
+
         n = workers or os.cpu_count() or 1
-        cluster = LocalCluster(
-            n_workers=n,
-            threads_per_worker=1,
-            processes=True,
-            dashboard_address=None,
-            silence_logs=logging.ERROR,
-            host="127.0.0.1",
-        )
+        # The workers' nannies hand them this configuration (QUIET_WORKERS).
+        with dask.config.set(QUIET_WORKERS):
+            cluster = LocalCluster(
+                n_workers=n,
+                threads_per_worker=1,
+                processes=True,
+                dashboard_address=None,
+                silence_logs=logging.ERROR,
+                host="127.0.0.1",
+            )
         return Client(cluster), cluster
     probe(scheduler, timeout)
     try:
@@ -158,19 +174,30 @@ def default_batch(todo: int, workers: int) -> int:
     return max(1, min(32, math.ceil(todo / (4 * max(workers, 1)))))
 
 
+def cut(todo: list, size: int, workers: int) -> list:
+    """The runs in batches of `size`, but the last `workers * size` in quarter batches: the workers
+    then finish within a quarter batch of each other, instead of one batch (a second) apart."""
+    tail = min(len(todo), workers * size)
+    head, small = len(todo) - tail, max(1, size // 4)
+    return [todo[i : min(i + size, head)] for i in range(0, head, size)] + [
+        todo[i : i + small] for i in range(head, len(todo), small)
+    ]
+
+
 def file_sha(path: Path) -> str:
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
 def full_row(run: Run, spec: Spec, result: dict) -> dict:
     """The row of runs.parquet: the run's identity and varied values, the worker's metrics and status."""
-    law = run.settings.get("controller.law", 3)
+    variables = catalogue(run.fmu, spec.fmus)
+    law = run.settings.get("controller.law", variables["controller.law"].start)
     row = {
         "run_id": run.run_id,
         "index": run.index,
         "scenario": run.scenario,
         "fmu": run.fmu,
-        "law": LAW_NAMES.get(law, str(run.settings.get("controller.law"))),
+        "law": law_names(variables).get(law, str(law)),
         "preset": run.preset or "",
     }
     for n in spec.varied:
@@ -237,7 +264,7 @@ def run_sweep(
     from distributed import as_completed
     from distributed.scheduler import KilledWorker
 
-    out = Path(out or RESULTS / spec.name)
+    out = Path(out or default_folder(spec.name))
     check_out(out, resume, overwrite)
     if scheduler is not None:
         probe(scheduler, connect_timeout)  # before anything is written
@@ -309,7 +336,9 @@ def run_sweep(
                 f.runs = runs
                 return f
 
-            futures = [submit(todo[i : i + size]) for i in range(0, len(todo), size)]
+            # A size the spec or the caller chose is kept for every batch; the default one tapers.
+            pinned = bool(batch or spec.batch)
+            futures = [submit(runs) for runs in cut(todo, size, 0 if pinned else n_workers)]
             runs_of = {f.key: f.runs for f in futures}
             pending = as_completed(futures)
             batches_log = open(out / "batches.jsonl", "a")  # noqa: SIM115 (closed in finally)
@@ -332,7 +361,7 @@ def run_sweep(
                     status = "lost" if isinstance(exc, KilledWorker) else "exception"
                     message = f"{type(exc).__name__}: {exc}"
                     rows = [full_row(r, spec, {"status": status, "message": message}) for r in runs]
-                    res = {"worker": "", "pid": None, "rss": None, "seconds": None, "cpu": None, "task_cpu": None}
+                    res = dict.fromkeys(("pid", "rss", "started", "seconds", "cpu", "task_cpu"), None) | {"worker": ""}
                 else:
                     res = f.result()
                     rows = [full_row(by_id[r["run_id"]], spec, r) for r in res["rows"]]
@@ -342,7 +371,7 @@ def run_sweep(
                 failed += n_failed
                 done += len(rows)
                 record = {"t": time.time(), "runs": len(rows)}
-                record.update({k: res[k] for k in ("worker", "pid", "rss", "seconds", "cpu", "task_cpu")})
+                record.update({k: res[k] for k in ("worker", "pid", "rss", "started", "seconds", "cpu", "task_cpu")})
                 batches_log.write(json.dumps(record) + "\n")
                 if len(buffer) >= flush_rows or time.perf_counter() - last_flush > flush_seconds:
                     parts.write(buffer)
