@@ -6,9 +6,9 @@
 //! (tested to h·D/m = 10⁴: 10⁴ N·m·s/rad on 10⁻³ kg·m² at 1 ms), the step stays stable and a
 //! decaying mode decays as it should; for any damping, zero included, it is of fourth order.
 
+use super::arm_state::ArmState;
 use super::manipulator::{Matrix, Vector};
 use super::phi::phi;
-use super::plant::ArmState;
 use super::spd::{symmetric_eigen, unit, Cholesky};
 
 /// The viscous flow v̇ = −M⁻¹D v in its modes: M⁻¹D = P Λ P⁻¹ with Λ = diag(rates) ≥ 0. With

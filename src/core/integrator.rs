@@ -10,9 +10,9 @@
 //! method on the step itself (each trial a step of the trial's length from the stretch's start),
 //! and the next stretch starts there with the modes settled anew.
 
+use super::arm_state::{ArmState, PlantError};
 use super::exponential::{etdrk4, DampingModes, Stage};
 use super::manipulator::{Manipulator, Matrix, Vector};
-use super::plant::{ArmState, Plant, PlantError};
 use super::spd::Cholesky;
 use super::stick_slip::{settle_at_rest, FrictionModes};
 use super::uncertainty::Uncertainty;
@@ -38,22 +38,24 @@ struct Forces<const N: usize> {
     load: Vector<N>,
 }
 
-/// The arm under a held torque, with its viscous and Coulomb coefficients.
+/// The arm and what its model leaves out under a held torque, with its viscous and Coulomb
+/// coefficients.
 struct Dynamics<'a, const N: usize, A, U> {
-    plant: &'a Plant<N, A, U>,
+    arm: &'a A,
+    uncertainty: &'a U,
     tau: &'a Vector<N>,
     viscous: Vector<N>,
     coulomb: Vector<N>,
 }
 
 impl<'a, const N: usize, A: Manipulator<N>, U: Uncertainty<N>> Dynamics<'a, N, A, U> {
-    fn new(plant: &'a Plant<N, A, U>, tau: &'a Vector<N>) -> Self {
-        Dynamics { plant, tau, viscous: plant.uncertainty.viscous(), coulomb: plant.uncertainty.coulomb() }
+    fn new(arm: &'a A, uncertainty: &'a U, tau: &'a Vector<N>) -> Self {
+        Dynamics { arm, uncertainty, tau, viscous: uncertainty.viscous(), coulomb: uncertainty.coulomb() }
     }
 
     fn forces(&self, t: f64, x: &ArmState<N>, modes: &FrictionModes<N>) -> Forces<N> {
-        let (inertia, bias) = self.plant.arm.inertia_and_bias(&x.q, &x.qdot);
-        let u = &self.plant.uncertainty;
+        let (inertia, bias) = self.arm.inertia_and_bias(&x.q, &x.qdot);
+        let u = self.uncertainty;
         // Φ is an acceleration (eq. 3): as a torque, M Φ, so that friction can hold against it.
         let fault = inertia * u.fault(&x.q, &x.qdot, t);
         let load = self.tau
@@ -313,13 +315,14 @@ impl<const N: usize> Stretch<N> {
 /// change of mode adds up to `MAX_SEARCH_TRIALS` trials of 3 evaluations (4 with a stuck joint),
 /// about 10 in practice.
 pub fn substep<const N: usize, A: Manipulator<N>, U: Uncertainty<N>>(
-    plant: &Plant<N, A, U>,
+    arm: &A,
+    uncertainty: &U,
     t: f64,
     h: f64,
     x: &ArmState<N>,
     tau: &Vector<N>,
 ) -> Result<ArmState<N>, PlantError> {
-    let d = Dynamics::new(plant, tau);
+    let d = Dynamics::new(arm, uncertainty, tau);
     let (mut done, mut state, mut breaking, mut events) = (0.0, *x, Vector::<N>::zeros(), 0);
     loop {
         let rest = h - done;
@@ -341,12 +344,13 @@ pub fn substep<const N: usize, A: Manipulator<N>, U: Uncertainty<N>>(
 
 /// q̈ at (t, x) under τ with the joints at rest settled: zero where static friction holds one.
 pub fn acceleration<const N: usize, A: Manipulator<N>, U: Uncertainty<N>>(
-    plant: &Plant<N, A, U>,
+    arm: &A,
+    uncertainty: &U,
     t: f64,
     x: &ArmState<N>,
     tau: &Vector<N>,
 ) -> Result<Vector<N>, PlantError> {
-    let d = Dynamics::new(plant, tau);
+    let d = Dynamics::new(arm, uncertainty, tau);
     let (modes, forces) = d.modes_at(t, x, &Vector::<N>::zeros())?;
     let factor = d.factor(t, &forces, &modes)?;
     Ok(d.acceleration(&factor, &forces, x, &modes))
@@ -357,6 +361,19 @@ mod tests {
     use super::*;
     use crate::core::arm2::TwoLinkArm;
     use crate::core::uncertainty::{JointFault, JointUncertainty};
+
+    /// An arm with viscous and Coulomb friction, stepped by one substep per call as the plant
+    /// steps it (every step here is at most the plant's 1 ms substep).
+    struct Rig<const N: usize, A> {
+        arm: A,
+        uncertainty: JointUncertainty<N>,
+    }
+
+    impl<const N: usize, A: Manipulator<N>> Rig<N, A> {
+        fn advance(&self, t: f64, h: f64, x: &ArmState<N>, tau: &Vector<N>) -> Result<ArmState<N>, PlantError> {
+            substep(&self.arm, &self.uncertainty, t, h, x, tau)
+        }
+    }
 
     /// One joint of constant inertia under a constant load (a wheel on a horizontal axle with a
     /// counterweight's torque `weight`).
@@ -382,11 +399,10 @@ mod tests {
         JointUncertainty { viscous, coulomb, fault: JointFault::None }
     }
 
-    fn wheel(inertia: f64, viscous: f64, coulomb: f64) -> Plant<1, Wheel, JointUncertainty<1>> {
-        Plant {
+    fn wheel(inertia: f64, viscous: f64, coulomb: f64) -> Rig<1, Wheel> {
+        Rig {
             arm: Wheel { inertia, weight: 0.0 },
             uncertainty: friction(Vector::<1>::new(viscous), Vector::<1>::new(coulomb)),
-            max_substep: 1e-3,
         }
     }
 
@@ -424,11 +440,8 @@ mod tests {
         let kinetic = |x: &ArmState<2>| 0.5 * x.qdot.dot(&(arm.inertia(&x.q) * x.qdot));
         let mut last_energy = f64::INFINITY;
         for damping in [0.0, 1e-3, 0.1, 1.0, 10.0, 1e3, 1e4] {
-            let plant = Plant {
-                arm,
-                uncertainty: friction(Vector::<2>::new(0.1 * damping, damping), Vector::<2>::zeros()),
-                max_substep: 1e-3,
-            };
+            let plant =
+                Rig { arm, uncertainty: friction(Vector::<2>::new(0.1 * damping, damping), Vector::<2>::zeros()) };
             let mut x = ArmState { q: Vector::<2>::new(0.3, -0.5), qdot: Vector::<2>::new(1.5, -20.0) };
             let mut energy = kinetic(&x);
             for k in 0..2000 {
@@ -513,7 +526,7 @@ mod tests {
     fn coupled_joints_stick_and_slip_as_the_complementarity_problem_says() {
         let arm = TwoLinkArm::PAPER;
         let coulomb = Vector::<2>::new(60.0, 8.0);
-        let plant = Plant { arm, uncertainty: friction(Vector::<2>::new(0.5, 0.2), coulomb), max_substep: 1e-3 };
+        let plant = Rig { arm, uncertainty: friction(Vector::<2>::new(0.5, 0.2), coulomb) };
         let start = ArmState { q: Vector::<2>::new(0.2, 0.4), qdot: Vector::<2>::zeros() };
         for tau in [
             Vector::<2>::new(0.0, 0.0),
@@ -554,28 +567,8 @@ mod tests {
                     );
                 }
             }
-            let settled = acceleration(&plant, 0.0, &start, &tau).unwrap();
+            let settled = acceleration(&plant.arm, &plant.uncertainty, 0.0, &start, &tau).unwrap();
             assert!((settled - a).abs().max() <= 1e-12 * (1.0 + a.abs().max()), "{settled} vs {a}");
         }
-    }
-
-    /// With negligible damping the exponential step agrees with RK4, both of fourth order.
-    #[test]
-    fn with_negligible_damping_the_step_agrees_with_rk4() {
-        let arm = TwoLinkArm::PAPER;
-        let exponential =
-            Plant { arm, uncertainty: friction(Vector::<2>::repeat(1e-300), Vector::<2>::zeros()), max_substep: 1e-3 };
-        let classical = Plant { uncertainty: friction(Vector::<2>::zeros(), Vector::<2>::zeros()), ..exponential };
-        let (mut a, mut b) = (
-            ArmState { q: Vector::<2>::new(0.1, 0.2), qdot: Vector::<2>::new(-1.0, 2.0) },
-            ArmState { q: Vector::<2>::new(0.1, 0.2), qdot: Vector::<2>::new(-1.0, 2.0) },
-        );
-        for k in 0..1000 {
-            let t = k as f64 * 1e-3;
-            let tau = Vector::<2>::new(30.0 * t.sin(), 5.0);
-            a = exponential.advance(t, 1e-3, &a, &tau).unwrap();
-            b = classical.advance(t, 1e-3, &b, &tau).unwrap();
-        }
-        assert!((a.q - b.q).abs().max() < 1e-11, "{:?} vs {:?}", a.q, b.q);
     }
 }

@@ -2,6 +2,7 @@
 //! over the number of joints `N`; the paper's 2-DOF arm is one [`Manipulator`] implementation.
 
 pub mod arm2;
+pub mod arm_state;
 pub mod chain;
 pub mod closed_loop;
 pub mod control;

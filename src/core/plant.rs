@@ -3,35 +3,10 @@
 //! (the paper's arm, and any arm without viscous or Coulomb friction), by the exponential step
 //! with stick-slip of integrator.rs where it has either.
 
+pub use super::arm_state::{ArmState, PlantError};
 use super::integrator;
 use super::manipulator::{Manipulator, Vector};
 use super::uncertainty::Uncertainty;
-
-/// Positions and velocities of the joints.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ArmState<const N: usize> {
-    pub q: Vector<N>,
-    pub qdot: Vector<N>,
-}
-
-impl<const N: usize> ArmState<N> {
-    pub fn is_finite(&self) -> bool {
-        self.q.iter().chain(self.qdot.iter()).all(|x| x.is_finite())
-    }
-
-    fn plus(&self, h: f64, d: &ArmState<N>) -> ArmState<N> {
-        ArmState { q: self.q + d.q * h, qdot: self.qdot + d.qdot * h }
-    }
-}
-
-/// Why a plant step was refused; the state it started from is untouched.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum PlantError {
-    /// M(q) lost positive definiteness at this time (non-physical parameters or a runaway state).
-    SingularInertia { t: f64 },
-    /// The state became NaN or infinite at this time.
-    NonFinite { t: f64 },
-}
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Plant<const N: usize, A, U> {
@@ -69,7 +44,7 @@ impl<const N: usize, A: Manipulator<N>, U: Uncertainty<N>> Plant<N, A, U> {
         let actual = if self.friction_is_smooth() {
             self.acceleration(t, x, tau)?
         } else {
-            integrator::acceleration(self, t, x, tau).ok()?
+            integrator::acceleration(&self.arm, &self.uncertainty, t, x, tau).ok()?
         };
         Some(actual - rigid)
     }
@@ -117,7 +92,7 @@ impl<const N: usize, A: Manipulator<N>, U: Uncertainty<N>> Plant<N, A, U> {
                 state = if smooth {
                     self.rk4(at, dt, &state, tau)?
                 } else {
-                    integrator::substep(self, at, dt, &state, tau)?
+                    integrator::substep(&self.arm, &self.uncertainty, at, dt, &state, tau)?
                 };
             }
             if !state.is_finite() {
@@ -208,5 +183,35 @@ mod tests {
         let (under, kinetic) =
             (plant.lumped_input_under(0.0, &moving, &tau).unwrap(), plant.lumped_input(0.0, &moving).unwrap());
         assert!((under - kinetic).abs().max() < 1e-12, "{under} vs {kinetic}");
+    }
+
+    /// With negligible damping the exponential step agrees with RK4, both of fourth order.
+    #[test]
+    fn with_negligible_damping_the_step_agrees_with_rk4() {
+        let arm = TwoLinkArm::PAPER;
+        let exponential = Plant {
+            arm,
+            uncertainty: JointUncertainty {
+                viscous: Vector::<2>::repeat(1e-300),
+                coulomb: Vector::<2>::zeros(),
+                fault: JointFault::None,
+            },
+            max_substep: 1e-3,
+        };
+        let classical = Plant {
+            uncertainty: JointUncertainty { viscous: Vector::<2>::zeros(), ..exponential.uncertainty },
+            ..exponential
+        };
+        let (mut a, mut b) = (
+            ArmState { q: Vector::<2>::new(0.1, 0.2), qdot: Vector::<2>::new(-1.0, 2.0) },
+            ArmState { q: Vector::<2>::new(0.1, 0.2), qdot: Vector::<2>::new(-1.0, 2.0) },
+        );
+        for k in 0..1000 {
+            let t = k as f64 * 1e-3;
+            let tau = Vector::<2>::new(30.0 * t.sin(), 5.0);
+            a = exponential.advance(t, 1e-3, &a, &tau).unwrap();
+            b = classical.advance(t, 1e-3, &b, &tau).unwrap();
+        }
+        assert!((a.q - b.q).abs().max() < 1e-11, "{:?} vs {:?}", a.q, b.q);
     }
 }
