@@ -29,4 +29,7 @@ pub enum PlantError {
     SingularInertia { t: f64 },
     /// The state became NaN or infinite at this time.
     NonFinite { t: f64 },
+    /// The step's budget of work (core::work) ran out after it had got to `reached`; a step to
+    /// `fits` took at most half of it.
+    OutOfWork { reached: f64, fits: f64 },
 }

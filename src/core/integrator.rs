@@ -16,6 +16,7 @@ use super::manipulator::{Manipulator, Matrix, Vector};
 use super::spd::Cholesky;
 use super::stick_slip::{settle_at_rest, FrictionModes};
 use super::uncertainty::Uncertainty;
+use super::work::Work;
 
 /// Changes of mode located within one substep. A substep with more (a joint chattering at the
 /// resolution of rounding, which a physical arm does not) ends without locating the rest: joints
@@ -28,6 +29,27 @@ const MAX_SEARCH_TRIALS: usize = 60;
 /// The search stops when the bracket is this fraction of the stretch (a femtosecond in 1 ms):
 /// the velocity set to zero there is off by |q̈| × that.
 const SEARCH_TOLERANCE: f64 = 1e-12;
+
+/// Evaluations of the dynamics (core::work) a stretch's start is charged: the forces there, with
+/// the Cholesky factors, damping modes and stick-slip solve that go with them.
+const START_EVALUATIONS: u64 = 1;
+
+/// Evaluations of a trial step under `modes`: its three later stages, and with a joint stuck the
+/// holding torques at its end.
+fn trial_evaluations<const N: usize>(modes: &FrictionModes<N>) -> u64 {
+    3 + u64::from(modes.any_stuck())
+}
+
+/// Evaluations of the holding torques where a located change of mode sends a joint off.
+const BREAKAWAY_EVALUATIONS: u64 = 1;
+
+/// The most evaluations a substep takes, by its caps: a stretch (its start and its trial) per
+/// change of mode and for the last, and every search at its cap.
+pub const fn most_evaluations_per_substep(_joints: usize) -> u64 {
+    let stretches = (MAX_EVENTS_PER_SUBSTEP + 1) as u64;
+    stretches * (START_EVALUATIONS + 4)
+        + MAX_EVENTS_PER_SUBSTEP as u64 * (MAX_SEARCH_TRIALS as u64 * 4 + BREAKAWAY_EVALUATIONS)
+}
 
 /// The forces at one instant under given modes.
 struct Forces<const N: usize> {
@@ -187,7 +209,9 @@ impl<const N: usize> Stretch<N> {
         t: f64,
         x: &ArmState<N>,
         breaking: &Vector<N>,
+        work: &mut Work,
     ) -> Result<Self, PlantError> {
+        work.charge(START_EVALUATIONS)?;
         let (modes, forces) = d.modes_at(t, x, breaking)?;
         let factor = d.factor(t, &forces, &modes)?;
         let damping = DampingModes::new(&factor, &modes.free_part(&d.viscous));
@@ -211,7 +235,9 @@ impl<const N: usize> Stretch<N> {
         &self,
         d: &Dynamics<N, A, U>,
         theta: f64,
+        work: &mut Work,
     ) -> Result<(ArmState<N>, Vector<N>), PlantError> {
+        work.charge(trial_evaluations(&self.modes))?;
         let end = etdrk4(&self.damping, &self.start, &self.remainder, theta, |stage: Stage<N>| {
             let t = self.t + stage.fraction * theta;
             let x = self.held(stage.state);
@@ -247,6 +273,7 @@ impl<const N: usize> Stretch<N> {
         d: &Dynamics<N, A, U>,
         theta_end: f64,
         end: (ArmState<N>, Vector<N>),
+        work: &mut Work,
     ) -> Result<(f64, ArmState<N>, Vector<N>), PlantError> {
         let (mut lo, mut g_lo) = (0.0, self.events);
         let (mut hi, (mut x_hi, mut g_hi)) = (theta_end, end);
@@ -263,7 +290,7 @@ impl<const N: usize> Stretch<N> {
             if !(theta > lo && theta < hi) {
                 theta = 0.5 * (lo + hi);
             }
-            let (x, g) = self.trial(d, theta)?;
+            let (x, g) = self.trial(d, theta, work)?;
             if triggered(&g, &self.modes) {
                 (hi, x_hi, g_hi) = (theta, x, g);
                 let next = self.earliest(&g_lo, &g_hi);
@@ -283,6 +310,7 @@ impl<const N: usize> Stretch<N> {
         let fired_at_hi: [bool; N] = std::array::from_fn(|i| fired(g_hi[i], self.modes.stuck[i]));
         if (0..N).any(|i| fired_at_hi[i] && self.modes.stuck[i]) {
             // Each moves against the torque that no longer holds it.
+            work.charge(BREAKAWAY_EVALUATIONS)?;
             let t = self.t + hi;
             let forces = d.forces(t, &x_hi, &self.modes);
             let holding = d.holding(&d.factor(t, &forces, &self.modes)?, &forces, &x_hi, &self.modes);
@@ -309,7 +337,8 @@ impl<const N: usize> Stretch<N> {
     }
 }
 
-/// One substep of length h from (t, x) under τ held: a stretch per change of mode, at most
+/// One substep of length h from (t, x) under τ held, its evaluations charged to `work`: a
+/// stretch per change of mode, at most
 /// `MAX_EVENTS_PER_SUBSTEP` + 1. Each stretch costs 4 evaluations of M and C q̇ + G (5 with a
 /// stuck joint, whose holding torque is checked at the end) and one eigen-decomposition; each
 /// change of mode adds up to `MAX_SEARCH_TRIALS` trials of 3 evaluations (4 with a stuck joint),
@@ -321,6 +350,7 @@ pub fn substep<const N: usize, A: Manipulator<N>, U: Uncertainty<N>>(
     h: f64,
     x: &ArmState<N>,
     tau: &Vector<N>,
+    work: &mut Work,
 ) -> Result<ArmState<N>, PlantError> {
     let d = Dynamics::new(arm, uncertainty, tau);
     let (mut done, mut state, mut breaking, mut events) = (0.0, *x, Vector::<N>::zeros(), 0);
@@ -329,15 +359,15 @@ pub fn substep<const N: usize, A: Manipulator<N>, U: Uncertainty<N>>(
         if rest <= 0.0 {
             return Ok(state);
         }
-        let stretch = Stretch::begin(&d, t + done, &state, &breaking)?;
-        let end = stretch.trial(&d, rest)?;
+        let stretch = Stretch::begin(&d, t + done, &state, &breaking, work)?;
+        let end = stretch.trial(&d, rest, work)?;
         if !triggered(&end.1, &stretch.modes) {
             return Ok(end.0);
         }
         if events == MAX_EVENTS_PER_SUBSTEP {
             return Ok(stretch.settle(&end.0));
         }
-        let (theta, at, leaving) = stretch.locate(&d, rest, end)?;
+        let (theta, at, leaving) = stretch.locate(&d, rest, end, work)?;
         (done, state, breaking, events) = (done + theta, at, leaving, events + 1);
     }
 }
@@ -371,7 +401,7 @@ mod tests {
 
     impl<const N: usize, A: Manipulator<N>> Rig<N, A> {
         fn advance(&self, t: f64, h: f64, x: &ArmState<N>, tau: &Vector<N>) -> Result<ArmState<N>, PlantError> {
-            substep(&self.arm, &self.uncertainty, t, h, x, tau)
+            substep(&self.arm, &self.uncertainty, t, h, x, tau, &mut Work::unlimited(t))
         }
     }
 

@@ -20,5 +20,6 @@ pub mod spd;
 pub mod stick_slip;
 pub mod trajectory;
 pub mod uncertainty;
+pub mod work;
 
 pub use manipulator::{Manipulator, Matrix, Vector};

@@ -7,6 +7,10 @@ pub use super::arm_state::{ArmState, PlantError};
 use super::integrator;
 use super::manipulator::{Manipulator, Vector};
 use super::uncertainty::Uncertainty;
+use super::work::Work;
+
+/// Evaluations of the dynamics (core::work) in an RK4 substep: its four stages.
+pub const RK4_EVALUATIONS: u64 = 4;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Plant<const N: usize, A, U> {
@@ -74,6 +78,19 @@ impl<const N: usize, A: Manipulator<N>, U: Uncertainty<N>> Plant<N, A, U> {
     /// The state at t + h, with τ held over [t, t + h]. Fault onsets inside the interval become
     /// substep boundaries, so that no substep straddles the kink of κ.
     pub fn advance(&self, t: f64, h: f64, x: &ArmState<N>, tau: &Vector<N>) -> Result<ArmState<N>, PlantError> {
+        self.advance_within(t, h, x, tau, &mut Work::unlimited(t))
+    }
+
+    /// `advance` with its evaluations charged to `work`: where they would pass its limit, the
+    /// step stops with `PlantError::OutOfWork`, naming how far it got and the step that fits.
+    pub fn advance_within(
+        &self,
+        t: f64,
+        h: f64,
+        x: &ArmState<N>,
+        tau: &Vector<N>,
+        work: &mut Work,
+    ) -> Result<ArmState<N>, PlantError> {
         let smooth = self.friction_is_smooth();
         let end = t + h;
         let mut state = *x;
@@ -87,13 +104,16 @@ impl<const N: usize, A: Manipulator<N>, U: Uncertainty<N>> Plant<N, A, U> {
             let pieces = (to - from) / self.max_substep;
             let substeps = if smooth { pieces } else { pieces * (1.0 - 4.0 * f64::EPSILON) }.ceil().max(1.0);
             let dt = (to - from) / substeps;
-            for k in 0..substeps as usize {
+            let count = substeps as usize;
+            for k in 0..count {
                 let at = from + dt * k as f64;
                 state = if smooth {
+                    work.charge(RK4_EVALUATIONS)?;
                     self.rk4(at, dt, &state, tau)?
                 } else {
-                    integrator::substep(&self.arm, &self.uncertainty, at, dt, &state, tau)?
+                    integrator::substep(&self.arm, &self.uncertainty, at, dt, &state, tau, work)?
                 };
+                work.reach(if k + 1 == count { to } else { from + dt * (k + 1) as f64 });
             }
             if !state.is_finite() {
                 return Err(PlantError::NonFinite { t: to });

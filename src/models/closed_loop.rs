@@ -15,6 +15,7 @@ use super::joints::read;
 use super::plant::{self as p, SimulatedArm, TrueArm};
 use super::registry::ModelEntry;
 use crate::core::monitor::{Monitor, MonitorSettings};
+use crate::core::work::Work;
 use crate::fmu::codec::{StateReader, StateWriter};
 use crate::fmu::compose::{compose, offsets, Part, Wire};
 use crate::fmu::declaration::{Declaration, Entry, NoFacts, ALL_VARIANTS};
@@ -196,6 +197,18 @@ impl<const N: usize, W: Wiring<N>> ClosedLoop<N, W> {
         &Declaration { entries: PLANT, variant: <W::Plant as TrueArm<N>>::VARIANT, joints: N },
     );
 
+    /// What one call may take at the controller's sample period `period`: the ticks (each a
+    /// controller tick and the plant's substeps over one period, at their costs without a change
+    /// of mode), and the evaluations of the plant's dynamics (core::work) over them.
+    pub fn budget(period: f64) -> (u64, u64) {
+        let substeps_per_tick = (period / p::MAX_SUBSTEP).ceil().max(1.0);
+        let tick_ns =
+            <W::Controller as NominalArm<N>>::TICK_NS + substeps_per_tick * <W::Plant as TrueArm<N>>::SUBSTEP_NS;
+        let most = p::within_budget(tick_ns, c::MAX_TICKS_PER_CALL);
+        // A step off the tick grid has one piece more than it has ticks.
+        (most, p::work_limit((most + 1) * substeps_per_tick as u64, N))
+    }
+
     /// Copies the parts' values out of the loop's store (each part's slots are a range of it).
     fn split_into(store: &W::Store, controller: &mut ControllerStore<N, W>, plant: &mut PlantStore<N, W>) {
         let ([cr, ci, cb], [pr, pi, pb]) = (Self::SLOTS.controller_counts, Self::SLOTS.plant_counts);
@@ -356,13 +369,12 @@ impl<const N: usize, W: Wiring<N>> Model for ClosedLoop<N, W> {
         _: &Exchange,
     ) -> Result<Option<StepWarning>, StepRefusal> {
         // Refused up front, before any piece is taken: the ticks the budget of a call pays for,
-        // each a controller tick and the plant's substeps over one sample period.
+        // each a controller tick and the plant's substeps over one sample period; the plant's
+        // meter bounds what its changes of mode cost beyond.
         let clock = self.controller.clock();
-        let substeps_per_tick = (clock.period / p::MAX_SUBSTEP).ceil().max(1.0);
-        let tick_ns =
-            <W::Controller as NominalArm<N>>::TICK_NS + substeps_per_tick * <W::Plant as TrueArm<N>>::SUBSTEP_NS;
-        let most = p::within_budget(tick_ns, c::MAX_TICKS_PER_CALL);
+        let (most, plant_work) = Self::budget(clock.period);
         c::ticks_within_cap(&clock, time, h, most).map_err(|r| prefixed("controller", r))?;
+        let mut work = Work::within(plant_work, time);
         let (mut controller, mut plant) = (self.controller.clone(), self.plant.clone());
         let mut monitor = self.monitor;
         let (cs, ps) = self.parts.get_mut();
@@ -399,7 +411,7 @@ impl<const N: usize, W: Wiring<N>> Model for ClosedLoop<N, W> {
             // none (each torque reaches the plant at its tick, no delay is possible).
             controller.do_step(cs, t, piece, &GAUSS_SEIDEL).map_err(|r| prefixed("controller", r))?;
             // The sensor samples at the ticks; a piece that ends between them keeps its reading.
-            plant.integrate(ps, t, piece, last && !ends_on_it).map_err(|r| prefixed("plant", r))?;
+            plant.integrate(ps, t, piece, last && !ends_on_it, &mut work).map_err(|r| prefixed("plant", r))?;
             if last {
                 break;
             }

@@ -9,10 +9,12 @@ use super::joints::{read, write};
 use super::registry::ModelEntry;
 use super::{pair, torque_limit, two_link_arm};
 use crate::core::arm2::TwoLinkArm;
+use crate::core::integrator::most_evaluations_per_substep;
 use crate::core::num::{Num, Nums};
 use crate::core::plant::{ArmState, Plant, PlantError};
 use crate::core::sensor::{clip, NoiseSource, PositionSensor};
 use crate::core::uncertainty::{FaultTiming, PaperFault, PaperUncertainty, Uncertainty};
+use crate::core::work::Work;
 use crate::core::{Manipulator, Vector};
 use crate::fmu::codec::{StateReader, StateWriter};
 use crate::fmu::declaration::Declaration;
@@ -30,8 +32,9 @@ pub trait TrueArm<const N: usize>: Debug + Clone + PartialEq + Send + 'static {
     type Store: ValueStore + Debug + PartialEq;
     type Arm: Manipulator<N> + Debug + Clone + PartialEq + Send + 'static;
     type Uncertainty: Uncertainty<N> + Debug + Clone + PartialEq + Send + 'static;
-    /// The cost of one 1 ms substep, in ns on the bench machine (by measurement: the plant FMU's
-    /// 10 s step over 10 000 substeps), which bounds the work per call (WORK_PER_CALL_NS).
+    /// The cost of one 1 ms substep without a change of mode, in ns on the bench machine (by
+    /// measurement: the plant FMU's 10 s step over 10 000 substeps, of EVALUATIONS_PER_SUBSTEP
+    /// evaluations at most), which bounds the work per call (WORK_PER_CALL_NS).
     const SUBSTEP_NS: f64;
     fn arm(store: &Self::Store) -> Result<Self::Arm, String>;
     fn uncertainty(store: &Self::Store) -> Result<Self::Uncertainty, String>;
@@ -92,6 +95,21 @@ pub const MAX_STEP: f64 = MAX_SUBSTEPS_PER_CALL as f64 * MAX_SUBSTEP;
 /// (each model states its cost per substep or tick). 2.5 s there is about 5 s on a loaded
 /// two-core machine, where one 1000 s step of a 7-joint plant took 22 s before.
 pub const WORK_PER_CALL_NS: f64 = 2.5e9;
+
+/// Evaluations of the dynamics (core::work) of a substep without a change of mode, at most: the
+/// exponential step's start, its three later stages and, with a joint stuck, the holding torques
+/// at its end (RK4's four stages are fewer). Changes of mode (stick-slip events and their
+/// searches) cost more, and only the meter of a call bounds them: see `work_limit`.
+pub const EVALUATIONS_PER_SUBSTEP: u64 = 5;
+
+/// The evaluations a call of `substeps` substeps of an arm of `joints` joints may spend: each
+/// substep at its cost without a change of mode, and one substep at its worst (every cap of
+/// core::integrator reached) besides. A call that would spend more is discarded where it ran out,
+/// naming the step that took at most half of them (core::work), so that a host can go on: the
+/// work of a call is bounded whatever its input, where the estimate of a substep is not.
+pub const fn work_limit(substeps: u64, joints: usize) -> u64 {
+    substeps * EVALUATIONS_PER_SUBSTEP + most_evaluations_per_substep(joints)
+}
 
 /// How many pieces of work of `cost_ns` each one call takes: the budget's worth, at least one,
 /// at most `most`.
@@ -211,18 +229,23 @@ impl<const N: usize, K: TrueArm<N>> SimulatedArm<N, K> {
     /// The substeps one call takes at most: MAX_SUBSTEPS_PER_CALL, fewer for a costly arm.
     pub(crate) const MOST_SUBSTEPS: u64 = within_budget(K::SUBSTEP_NS, MAX_SUBSTEPS_PER_CALL as u64);
 
+    /// The evaluations of the dynamics one call spends at most, whatever its input.
+    pub const WORK_LIMIT: u64 = work_limit(Self::MOST_SUBSTEPS, N);
+
     fn read_sensor(&mut self) {
         self.measured = self.instruments.sensor.measure(&self.state.q, &mut self.noise);
     }
 
     /// Advances the arm from `time` to `time + h` with the torque input held, then reads the
-    /// sensor, unless `hold_reading` (a sampled loop reads it at its ticks only).
+    /// sensor, unless `hold_reading` (a sampled loop reads it at its ticks only). Its work is
+    /// charged to `work`, the meter of the call (a loop's spans its pieces).
     pub(crate) fn integrate(
         &mut self,
         store: &K::Store,
         time: f64,
         h: f64,
         hold_reading: bool,
+        work: &mut Work,
     ) -> Result<(), StepRefusal> {
         let substeps = Self::MOST_SUBSTEPS;
         let longest = substeps as f64 * MAX_SUBSTEP;
@@ -235,7 +258,7 @@ impl<const N: usize, K: TrueArm<N>> SimulatedArm<N, K> {
         }
         let command = read(store.real(), &Self::SLOTS.tau);
         let tau = self.instruments.torque_limit.as_ref().map_or(command, |limit| clip(&command, limit));
-        match self.plant.advance(time, h, &self.state, &tau) {
+        match self.plant.advance_within(time, h, &self.state, &tau, work) {
             Ok(next) => {
                 self.state = next;
                 if !hold_reading {
@@ -251,6 +274,16 @@ impl<const N: usize, K: TrueArm<N>> SimulatedArm<N, K> {
                     Num(time)
                 )))
             }
+            Err(PlantError::OutOfWork { reached, fits }) => Err(StepRefusal::Discard(format!(
+                "the step from t = {} ran out of the {} evaluations of the arm's dynamics (about {:.1} s of computation) \
+                 this FMU spends in one call at t = {}: its joints changed between sticking and sliding more often than \
+                 the estimate of a step allows for; take steps of at most {} s",
+                Num(work.start()),
+                work.limit(),
+                work.limit() as f64 * K::SUBSTEP_NS / EVALUATIONS_PER_SUBSTEP as f64 * 1e-9,
+                Num(reached),
+                Num(fits - work.start())
+            ))),
         }
     }
 }
@@ -302,7 +335,7 @@ impl<const N: usize, K: TrueArm<N>> Model for SimulatedArm<N, K> {
         h: f64,
         _: &Exchange,
     ) -> Result<Option<StepWarning>, StepRefusal> {
-        self.integrate(store, time, h, false).map(|_| None)
+        self.integrate(store, time, h, false, &mut Work::within(Self::WORK_LIMIT, time)).map(|_| None)
     }
 
     fn save_state(&self, out: &mut StateWriter) {
