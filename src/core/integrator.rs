@@ -9,6 +9,10 @@
 //! zero or a stuck joint's holding torque exceeds F_c; that instant is found by the Illinois
 //! method on the step itself (each trial a step of the trial's length from the stretch's start),
 //! and the next stretch starts there with the modes settled anew.
+//!
+//! A joint whose torque sits at its friction is a state, stuck or sliding with q̈ = 0, not a
+//! change of mode: it is decided once where a stretch starts (the tie rule of `modes_at`), and
+//! no event is located for what rounding alone makes of it (`Stretch::limits`, `stalled`).
 
 use super::arm_state::{ArmState, PlantError};
 use super::exponential::{etdrk4, DampingModes, Stage};
@@ -40,15 +44,12 @@ fn trial_evaluations<const N: usize>(modes: &FrictionModes<N>) -> u64 {
     3 + u64::from(modes.any_stuck())
 }
 
-/// Evaluations of the holding torques where a located change of mode sends a joint off.
-const BREAKAWAY_EVALUATIONS: u64 = 1;
-
-/// The most evaluations a substep takes, by its caps: a stretch (its start and its trial) per
-/// change of mode and for the last, and every search at its cap.
-pub const fn most_evaluations_per_substep(_joints: usize) -> u64 {
-    let stretches = (MAX_EVENTS_PER_SUBSTEP + 1) as u64;
-    stretches * (START_EVALUATIONS + 4)
-        + MAX_EVENTS_PER_SUBSTEP as u64 * (MAX_SEARCH_TRIALS as u64 * 4 + BREAKAWAY_EVALUATIONS)
+/// The most evaluations a substep of an arm of `joints` joints takes, by its caps: a stretch
+/// (its start and its trial) per change of mode, per joint that could not leave rest and for the
+/// last, and every search at its cap.
+pub const fn most_evaluations_per_substep(joints: usize) -> u64 {
+    let stretches = (MAX_EVENTS_PER_SUBSTEP + joints + 1) as u64;
+    stretches * (START_EVALUATIONS + 4) + (MAX_EVENTS_PER_SUBSTEP * MAX_SEARCH_TRIALS) as u64 * 4
 }
 
 /// The forces at one instant under given modes.
@@ -58,6 +59,14 @@ struct Forces<const N: usize> {
     /// τ − C q̇ − G − Fr_smooth − τd − F_c sign + M Φ: every torque but the viscous one and the
     /// holding torques of the stuck joints.
     load: Vector<N>,
+}
+
+/// What a stretch starts with: its modes, the forces and the factor of M under them, and q̈.
+struct Start<const N: usize> {
+    modes: FrictionModes<N>,
+    forces: Forces<N>,
+    factor: Cholesky<N>,
+    acceleration: Vector<N>,
 }
 
 /// The arm and what its model leaves out under a held torque, with its viscous and Coulomb
@@ -107,13 +116,23 @@ impl<'a, const N: usize, A: Manipulator<N>, U: Uncertainty<N>> Dynamics<'a, N, A
 
     /// The modes at (t, x), and the forces under them: joints that move slide, joints at rest
     /// with Coulomb friction settle (stick-slip solve), except `breaking`, joints a located
-    /// breakaway sends off in the sign given.
+    /// breakaway sends off in the sign given, and `latched`, joints held at rest whatever the
+    /// torque until the substep ends.
+    ///
+    /// The tie rule: a joint at rest slides off only if q̈ under these very modes, in the
+    /// arithmetic the stretch integrates with, points its way; else it sticks. With its torque at
+    /// its friction, q̈ = 0 stuck or sliding, and the solve's verdict rests on the sign of a
+    /// rounding: a joint it sent sliding with q̈ ≤ 0 would at once be found at rest again, its
+    /// event located at the stretch's start by a search that halves its bracket to nothing, and
+    /// the same verdict given there, up to the cap on events, in every substep (hundreds of
+    /// times a substep's work).
     fn modes_at(
         &self,
         t: f64,
         x: &ArmState<N>,
         breaking: &Vector<N>,
-    ) -> Result<(FrictionModes<N>, Forces<N>), PlantError> {
+        latched: &[bool; N],
+    ) -> Result<Start<N>, PlantError> {
         let mut modes = FrictionModes::sliding(&x.qdot, &self.coulomb);
         for i in (0..N).filter(|&i| breaking[i] != 0.0) {
             modes.sign[i] = breaking[i];
@@ -121,39 +140,31 @@ impl<'a, const N: usize, A: Manipulator<N>, U: Uncertainty<N>> Dynamics<'a, N, A
         let at_rest: [bool; N] =
             std::array::from_fn(|i| self.coulomb[i] > 0.0 && x.qdot[i] == 0.0 && breaking[i] == 0.0);
         let mut forces = self.forces(t, x, &modes);
+        let unsettled = forces.load;
         if at_rest.iter().any(|&r| r) {
             let full = Cholesky::new(&forces.inertia).ok_or(PlantError::SingularInertia { t })?;
             let free = self.acceleration(&full, &forces, x, &modes);
-            settle_at_rest(&full, &free, &self.coulomb, &at_rest, &mut modes);
+            // A latched joint holds whatever torque it takes.
+            let limits = Vector::<N>::from_fn(|i, _| if latched[i] { f64::INFINITY } else { self.coulomb[i] });
+            settle_at_rest(&full, &free, &limits, &at_rest, &mut modes);
             // Joints that break away from rest feel their kinetic friction from now on.
             for i in (0..N).filter(|&i| at_rest[i]) {
                 forces.load[i] -= self.coulomb[i] * modes.sign[i];
             }
         }
-        Ok((modes, forces))
-    }
-
-    /// The event functions at x: s_i q̇_i of a sliding joint (it comes to rest at 0) and
-    /// F_c,i − |f_i| of a stuck one, f_i its holding torque (it breaks away below 0); +∞ else.
-    fn events(&self, t: f64, x: &ArmState<N>, modes: &FrictionModes<N>) -> Result<Vector<N>, PlantError> {
-        if !modes.any_stuck() {
-            return Ok(self.event_values(x, modes, &Vector::<N>::zeros()));
-        }
-        let forces = self.forces(t, x, modes);
-        let factor = self.factor(t, &forces, modes)?;
-        Ok(self.event_values(x, modes, &self.holding(&factor, &forces, x, modes)))
-    }
-
-    fn event_values(&self, x: &ArmState<N>, modes: &FrictionModes<N>, holding: &Vector<N>) -> Vector<N> {
-        Vector::<N>::from_fn(|i, _| {
-            if modes.stuck[i] {
-                self.coulomb[i] - holding[i].abs()
-            } else if modes.sign[i] != 0.0 {
-                modes.sign[i] * x.qdot[i]
-            } else {
-                f64::INFINITY
+        // Each pass sticks at least one more joint, so there are at most N + 1.
+        loop {
+            let factor = self.factor(t, &forces, &modes)?;
+            let acceleration = self.acceleration(&factor, &forces, x, &modes);
+            let unable: [bool; N] =
+                std::array::from_fn(|i| at_rest[i] && modes.sign[i] != 0.0 && modes.sign[i] * acceleration[i] <= 0.0);
+            if !unable.iter().any(|&u| u) {
+                return Ok(Start { modes, forces, factor, acceleration });
             }
-        })
+            for i in (0..N).filter(|&i| unable[i]) {
+                (modes.sign[i], modes.stuck[i], forces.load[i]) = (0.0, true, unsettled[i]);
+            }
+        }
     }
 
     /// The torque static friction exerts on each stuck joint: M q̈ − (load − D q̇), zero elsewhere.
@@ -173,6 +184,25 @@ impl<'a, const N: usize, A: Manipulator<N>, U: Uncertainty<N>> Dynamics<'a, N, A
     }
 }
 
+/// The event functions at x: s_i q̇_i of a sliding joint (it comes to rest at 0) and
+/// limit_i − |f_i| of a stuck one, f_i its holding torque (it breaks away below 0); +∞ else.
+fn event_values<const N: usize>(
+    x: &ArmState<N>,
+    modes: &FrictionModes<N>,
+    holding: &Vector<N>,
+    limits: &Vector<N>,
+) -> Vector<N> {
+    Vector::<N>::from_fn(|i, _| {
+        if modes.stuck[i] {
+            limits[i] - holding[i].abs()
+        } else if modes.sign[i] != 0.0 {
+            modes.sign[i] * x.qdot[i]
+        } else {
+            f64::INFINITY
+        }
+    })
+}
+
 /// Whether a joint's event function says its mode no longer holds: a sliding joint at rest, a
 /// stuck one whose friction no longer holds it.
 fn fired(g: f64, stuck: bool) -> bool {
@@ -188,16 +218,34 @@ fn triggered<const N: usize>(g: &Vector<N>, modes: &FrictionModes<N>) -> bool {
     (0..N).any(|i| fired(g[i], modes.stuck[i]))
 }
 
+/// A trial step's end: the state, the event functions and the stuck joints' holding torques.
+struct Trial<const N: usize> {
+    state: ArmState<N>,
+    events: Vector<N>,
+    holding: Vector<N>,
+}
+
 /// A stretch of constant modes from one state: what every step from it shares.
 struct Stretch<const N: usize> {
     t: f64,
     start: ArmState<N>,
     modes: FrictionModes<N>,
+    /// The joints sent off from rest by a located breakaway, each in the sign it moves in.
+    breaking: Vector<N>,
+    /// q̈ at the start.
+    acceleration: Vector<N>,
+    /// The stuck joints' holding torques at the start.
+    holding: Vector<N>,
     damping: DampingModes<N>,
     /// M(q) at the start, of which the viscous flow is frozen.
     inertia: Matrix<N>,
     /// The remainder n = q̈ + M̃⁻¹D̃ q̇ at the start: there, the free torques alone.
     remainder: Vector<N>,
+    /// The torque each stuck joint's holding torque must exceed to break away: its friction,
+    /// or the holding torque at the start where rounding put that a hair above (the tie rule
+    /// stuck it there, and only a torque that grows beyond is a breakaway); +∞ for a latched
+    /// joint.
+    limits: Vector<N>,
     /// The event functions at the start (≥ 0).
     events: Vector<N>,
 }
@@ -209,15 +257,33 @@ impl<const N: usize> Stretch<N> {
         t: f64,
         x: &ArmState<N>,
         breaking: &Vector<N>,
+        latched: &[bool; N],
         work: &mut Work,
     ) -> Result<Self, PlantError> {
         work.charge(START_EVALUATIONS)?;
-        let (modes, forces) = d.modes_at(t, x, breaking)?;
-        let factor = d.factor(t, &forces, &modes)?;
+        let Start { modes, forces, factor, acceleration } = d.modes_at(t, x, breaking, latched)?;
         let damping = DampingModes::new(&factor, &modes.free_part(&d.viscous));
         let remainder = factor.solve(&modes.free_part(&forces.load));
-        let events = d.event_values(x, &modes, &d.holding(&factor, &forces, x, &modes));
-        Ok(Stretch { t, start: *x, modes, damping, inertia: forces.inertia, remainder, events })
+        let holding = d.holding(&factor, &forces, x, &modes);
+        let limits = Vector::<N>::from_fn(|i, _| match (latched[i], modes.stuck[i]) {
+            (true, _) => f64::INFINITY,
+            (false, true) => d.coulomb[i].max(holding[i].abs()),
+            (false, false) => d.coulomb[i],
+        });
+        let events = event_values(x, &modes, &holding, &limits);
+        Ok(Stretch {
+            t,
+            start: *x,
+            modes,
+            breaking: *breaking,
+            acceleration,
+            holding,
+            damping,
+            inertia: forces.inertia,
+            remainder,
+            limits,
+            events,
+        })
     }
 
     /// The stuck joints where they were, at rest (their dynamics are exactly zero already; this
@@ -230,13 +296,13 @@ impl<const N: usize> Stretch<N> {
         x
     }
 
-    /// The state after θ under these modes and the event functions there.
+    /// The state after θ under these modes, the event functions and the holding torques there.
     fn trial<A: Manipulator<N>, U: Uncertainty<N>>(
         &self,
         d: &Dynamics<N, A, U>,
         theta: f64,
         work: &mut Work,
-    ) -> Result<(ArmState<N>, Vector<N>), PlantError> {
+    ) -> Result<Trial<N>, PlantError> {
         work.charge(trial_evaluations(&self.modes))?;
         let end = etdrk4(&self.damping, &self.start, &self.remainder, theta, |stage: Stage<N>| {
             let t = self.t + stage.fraction * theta;
@@ -248,12 +314,54 @@ impl<const N: usize> Stretch<N> {
             let frozen = self.damping.damping_acceleration(stage.modal_velocity);
             Ok(factor.solve(&self.modes.free_part(&(forces.load + (forces.inertia - self.inertia) * frozen))))
         })?;
-        let end = self.held(&end);
-        if !end.is_finite() {
+        let state = self.held(&end);
+        if !state.is_finite() {
             return Err(PlantError::NonFinite { t: self.t + theta });
         }
-        let events = d.events(self.t + theta, &end, &self.modes)?;
-        Ok((end, events))
+        let holding = if self.modes.any_stuck() {
+            let t = self.t + theta;
+            let forces = d.forces(t, &state, &self.modes);
+            d.holding(&d.factor(t, &forces, &self.modes)?, &forces, &state, &self.modes)
+        } else {
+            Vector::<N>::zeros()
+        };
+        Ok(Trial { state, events: event_values(&state, &self.modes, &holding, &self.limits), holding })
+    }
+
+    /// Stuck joints held by exactly their limit at the start whose holding torque is beyond it
+    /// at the end of the trial, each with the sign it slides off in: they give way at the start.
+    /// A search from a zero has no slope to go by, and would halve its bracket down to the
+    /// start, where trials of a femtosecond read only the rounding of the other joints' motion
+    /// (a joint just sliding off from rest reads as back at rest there, and chatters).
+    fn giving_way_at_once(&self, end: &Trial<N>) -> Vector<N> {
+        Vector::<N>::from_fn(|i, _| {
+            let at_limit = self.modes.stuck[i] && self.events[i] == 0.0 && fired(end.events[i], true);
+            if at_limit {
+                -self.holding[i].signum()
+            } else {
+                0.0
+            }
+        })
+    }
+
+    /// Joints sent off by a breakaway that could not leave: their event fired at the end of the
+    /// trial and q̈ at the start did not point their way. Their holding torque had crossed their
+    /// friction by less than the arithmetic resolves, so that sliding moved them by a rounding,
+    /// backwards; they are held (latched) until the substep ends rather than searched for again.
+    fn stalled(&self, end: &Trial<N>) -> [bool; N] {
+        std::array::from_fn(|i| {
+            let s = self.breaking[i];
+            s != 0.0 && fired(end.events[i], false) && s * self.acceleration[i] <= 0.0
+        })
+    }
+
+    /// Whether a stuck joint's event function at the ends of a bracket, `lo` ≥ 0 > `hi`, differs
+    /// by no more than the rounding of a torque of its friction's size: its holding torque then
+    /// equals its limit all through the bracket, as far as the arithmetic can tell, and trials
+    /// within it would only read that rounding (a staircase with no slope for Illinois, which
+    /// halves the bracket down to its tolerance, forty trials, where the torque grows slowly).
+    fn indistinct(&self, joint: usize, lo: f64, hi: f64) -> bool {
+        self.modes.stuck[joint] && lo - hi <= 2.0 * f64::EPSILON * self.limits[joint]
     }
 
     /// Among the events triggered at `hi`, the one whose linear estimate crosses first.
@@ -272,54 +380,52 @@ impl<const N: usize> Stretch<N> {
         &self,
         d: &Dynamics<N, A, U>,
         theta_end: f64,
-        end: (ArmState<N>, Vector<N>),
+        end: Trial<N>,
         work: &mut Work,
     ) -> Result<(f64, ArmState<N>, Vector<N>), PlantError> {
+        let resolution = SEARCH_TOLERANCE * theta_end;
         let (mut lo, mut g_lo) = (0.0, self.events);
-        let (mut hi, (mut x_hi, mut g_hi)) = (theta_end, end);
-        let mut active = self.earliest(&g_lo, &g_hi);
-        let (mut f_lo, mut f_hi) = (g_lo[active], g_hi[active]);
+        let (mut hi, mut at_hi) = (theta_end, end);
+        let mut active = self.earliest(&g_lo, &at_hi.events);
+        let (mut f_lo, mut f_hi) = (g_lo[active], at_hi.events[active]);
         // Which end the last trial replaced: Illinois halves the other end's value when the
         // same end is replaced twice running, so that both ends converge.
         let mut last = 0;
         for _ in 0..MAX_SEARCH_TRIALS {
-            if hi - lo <= SEARCH_TOLERANCE * theta_end {
+            if hi - lo <= resolution || self.indistinct(active, g_lo[active], at_hi.events[active]) {
                 break;
             }
             let mut theta = lo + (hi - lo) * f_lo / (f_lo - f_hi);
             if !(theta > lo && theta < hi) {
                 theta = 0.5 * (lo + hi);
             }
-            let (x, g) = self.trial(d, theta, work)?;
-            if triggered(&g, &self.modes) {
-                (hi, x_hi, g_hi) = (theta, x, g);
-                let next = self.earliest(&g_lo, &g_hi);
+            let trial = self.trial(d, theta, work)?;
+            if triggered(&trial.events, &self.modes) {
+                (hi, at_hi) = (theta, trial);
+                let next = self.earliest(&g_lo, &at_hi.events);
                 if next != active || last != 1 {
-                    (active, f_lo, f_hi) = (next, g_lo[next], g_hi[next]);
+                    (active, f_lo, f_hi) = (next, g_lo[next], at_hi.events[next]);
                 } else {
-                    (f_lo, f_hi) = (0.5 * f_lo, g_hi[active]);
+                    (f_lo, f_hi) = (0.5 * f_lo, at_hi.events[active]);
                 }
                 last = 1;
             } else {
-                (lo, g_lo) = (theta, g);
+                (lo, g_lo) = (theta, trial.events);
                 (f_lo, f_hi) = (g_lo[active], if last == -1 { 0.5 * f_hi } else { f_hi });
                 last = -1;
             }
         }
+        let Trial { state: mut x_hi, events: g_hi, holding } = at_hi;
         let mut breaking = Vector::<N>::zeros();
-        let fired_at_hi: [bool; N] = std::array::from_fn(|i| fired(g_hi[i], self.modes.stuck[i]));
-        if (0..N).any(|i| fired_at_hi[i] && self.modes.stuck[i]) {
-            // Each moves against the torque that no longer holds it.
-            work.charge(BREAKAWAY_EVALUATIONS)?;
-            let t = self.t + hi;
-            let forces = d.forces(t, &x_hi, &self.modes);
-            let holding = d.holding(&d.factor(t, &forces, &self.modes)?, &forces, &x_hi, &self.modes);
-            for i in (0..N).filter(|&i| fired_at_hi[i] && self.modes.stuck[i]) {
-                breaking[i] = -holding[i].signum();
+        for i in 0..N {
+            if fired(g_hi[i], self.modes.stuck[i]) {
+                if self.modes.stuck[i] {
+                    // Each moves against the torque that no longer holds it.
+                    breaking[i] = -holding[i].signum();
+                } else {
+                    x_hi.qdot[i] = 0.0;
+                }
             }
-        }
-        for i in (0..N).filter(|&i| fired_at_hi[i] && !self.modes.stuck[i]) {
-            x_hi.qdot[i] = 0.0;
         }
         Ok((hi, x_hi, breaking))
     }
@@ -338,11 +444,11 @@ impl<const N: usize> Stretch<N> {
 }
 
 /// One substep of length h from (t, x) under τ held, its evaluations charged to `work`: a
-/// stretch per change of mode, at most
-/// `MAX_EVENTS_PER_SUBSTEP` + 1. Each stretch costs 4 evaluations of M and C q̇ + G (5 with a
-/// stuck joint, whose holding torque is checked at the end) and one eigen-decomposition; each
-/// change of mode adds up to `MAX_SEARCH_TRIALS` trials of 3 evaluations (4 with a stuck joint),
-/// about 10 in practice.
+/// stretch per change of mode (at most `MAX_EVENTS_PER_SUBSTEP`), per joint that a breakaway
+/// could not move (held until the substep ends) and for the last. Each stretch costs 4
+/// evaluations of M and C q̇ + G (5 with a stuck joint, whose holding torque is checked at the
+/// end) and one eigen-decomposition; each change of mode adds up to `MAX_SEARCH_TRIALS` trials of
+/// 3 evaluations (4 with a stuck joint), about 10 in practice.
 pub fn substep<const N: usize, A: Manipulator<N>, U: Uncertainty<N>>(
     arm: &A,
     uncertainty: &U,
@@ -354,18 +460,34 @@ pub fn substep<const N: usize, A: Manipulator<N>, U: Uncertainty<N>>(
 ) -> Result<ArmState<N>, PlantError> {
     let d = Dynamics::new(arm, uncertainty, tau);
     let (mut done, mut state, mut breaking, mut events) = (0.0, *x, Vector::<N>::zeros(), 0);
+    let mut latched = [false; N];
     loop {
         let rest = h - done;
         if rest <= 0.0 {
             return Ok(state);
         }
-        let stretch = Stretch::begin(&d, t + done, &state, &breaking, work)?;
+        let stretch = Stretch::begin(&d, t + done, &state, &breaking, &latched, work)?;
         let end = stretch.trial(&d, rest, work)?;
-        if !triggered(&end.1, &stretch.modes) {
-            return Ok(end.0);
+        if !triggered(&end.events, &stretch.modes) {
+            return Ok(end.state);
         }
         if events == MAX_EVENTS_PER_SUBSTEP {
-            return Ok(stretch.settle(&end.0));
+            return Ok(stretch.settle(&end.state));
+        }
+        let giving_way = stretch.giving_way_at_once(&end);
+        if giving_way.iter().any(|&s| s != 0.0) {
+            // A change of mode at the stretch's start, located without a search.
+            (breaking, events) = (breaking + giving_way, events + 1);
+            continue;
+        }
+        let stalled = stretch.stalled(&end);
+        if stalled.iter().any(|&s| s) {
+            // The same start again, with them held: each joint latches once, so this repeats
+            // at most N times.
+            for i in (0..N).filter(|&i| stalled[i]) {
+                (latched[i], breaking[i]) = (true, 0.0);
+            }
+            continue;
         }
         let (theta, at, leaving) = stretch.locate(&d, rest, end, work)?;
         (done, state, breaking, events) = (done + theta, at, leaving, events + 1);
@@ -381,9 +503,7 @@ pub fn acceleration<const N: usize, A: Manipulator<N>, U: Uncertainty<N>>(
     tau: &Vector<N>,
 ) -> Result<Vector<N>, PlantError> {
     let d = Dynamics::new(arm, uncertainty, tau);
-    let (modes, forces) = d.modes_at(t, x, &Vector::<N>::zeros())?;
-    let factor = d.factor(t, &forces, &modes)?;
-    Ok(d.acceleration(&factor, &forces, x, &modes))
+    Ok(d.modes_at(t, x, &Vector::<N>::zeros(), &[false; N])?.acceleration)
 }
 
 #[cfg(test)]
@@ -545,6 +665,32 @@ mod tests {
             let x = plant.advance(0.5, 1e-6, &x, &Vector::<1>::new(2.5)).unwrap();
             let accelerating = 0.5 / 0.5;
             assert!((x.qdot[0] / 1e-6 - accelerating).abs() <= 1e-5 * accelerating, "{x:?}");
+        }
+    }
+
+    /// Torques exactly at the friction of joints at rest, on a horizontal two-link arm (nothing
+    /// but the torque and the friction acts): q̈ = 0 stuck or sliding, so the arm stays where it
+    /// is, and each substep costs what a held joint's does, its start and one trial (5
+    /// evaluations), no change of mode located. A hair above, the joint slides off forwards.
+    #[test]
+    fn a_torque_exactly_at_the_friction_holds_at_the_cost_of_a_held_joint() {
+        let arm = TwoLinkArm { g: 0.0, ..TwoLinkArm::PAPER };
+        let plant = Rig { arm, uncertainty: friction(Vector::<2>::zeros(), Vector::<2>::new(1.0, 1.0)) };
+        for q0 in [Vector::<2>::new(0.3, -0.7), Vector::<2>::zeros(), Vector::<2>::new(-1.2, 2.5)] {
+            for tau in [Vector::<2>::new(1.0, 0.0), Vector::<2>::new(1.0, -1.0), Vector::<2>::new(-1.0, 1.0)] {
+                let start = ArmState { q: q0, qdot: Vector::<2>::zeros() };
+                let mut x = start;
+                for k in 0..200 {
+                    let t = k as f64 * 1e-3;
+                    let mut work = Work::unlimited(t);
+                    x = substep(&plant.arm, &plant.uncertainty, t, 1e-3, &x, &tau, &mut work).unwrap();
+                    assert_eq!(work.spent(), 5, "q0 = {q0:?}, τ = {tau:?}, substep {k}");
+                }
+                assert_eq!(x, start, "q0 = {q0:?}, τ = {tau:?}");
+            }
+            let above = Vector::<2>::new(1.0 + 1e-9, 0.0);
+            let x = plant.advance(0.0, 1e-3, &ArmState { q: q0, qdot: Vector::<2>::zeros() }, &above).unwrap();
+            assert!(x.qdot[0] > 0.0, "q0 = {q0:?}: {x:?}");
         }
     }
 
