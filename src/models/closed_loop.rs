@@ -205,8 +205,9 @@ impl<const N: usize, W: Wiring<N>> ClosedLoop<N, W> {
         let tick_ns =
             <W::Controller as NominalArm<N>>::TICK_NS + substeps_per_tick * <W::Plant as TrueArm<N>>::SUBSTEP_NS;
         let most = p::within_budget(tick_ns, c::MAX_TICKS_PER_CALL);
-        // A step off the tick grid has one piece more than it has ticks.
-        (most, p::work_limit((most + 1) * substeps_per_tick as u64, N))
+        // A step off the tick grid has one piece more than it has ticks, and a piece a rounding
+        // longer than its substeps' multiple ((t + period) − t > period) takes one substep more.
+        (most, p::work_limit((most + 1) * (substeps_per_tick as u64 + 1), N))
     }
 
     /// Copies the parts' values out of the loop's store (each part's slots are a range of it).
