@@ -78,8 +78,8 @@ impl Instance {
     }
 
     fn vr(&self, name: &str) -> u32 {
-        let v = self.description.variables.iter().find(|v| v.name == name);
-        v.unwrap_or_else(|| panic!("no variable {name}")).value_reference
+        let scalar = self.description.scalar_named(name);
+        scalar.unwrap_or_else(|| panic!("no variable {name}")).value_reference
     }
 
     fn set_reals(&self, values: &[(String, f64)]) {

@@ -4,11 +4,10 @@
 
 use super::documentation::{self, Page};
 use ftc_fmu::fmu::description::ModelDescription;
-use ftc_fmu::fmu::xml::{self, fmi3::Flavour};
-use ftc_fmu::models::registry::FmiVersion;
+use ftc_fmu::fmu::edition::FmiVersion;
+use ftc_fmu::fmu::xml;
 use std::borrow::Cow;
 use std::io::Write;
-use std::path::{Path, PathBuf};
 use zip::write::SimpleFileOptions;
 
 /// One platform's build of the FMU library: the FMI 2.0 platform folder, the file extension, and
@@ -19,42 +18,7 @@ pub struct Binary {
     pub library: Cow<'static, [u8]>,
 }
 
-/// What one archive is written as: FMI 2.0, or FMI 3.0 in one of its flavours.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Edition {
-    Fmi2,
-    Fmi3(Flavour),
-}
-
-impl Edition {
-    /// The archives of a model written for `version`: FMI 3.0 in both flavours.
-    pub fn of(version: FmiVersion) -> &'static [Edition] {
-        match version {
-            FmiVersion::Fmi2 => &[Edition::Fmi2],
-            FmiVersion::Fmi3 => &[Edition::Fmi3(Flavour::Arrays), Edition::Fmi3(Flavour::Scalars)],
-        }
-    }
-
-    pub fn version(self) -> FmiVersion {
-        match self {
-            Edition::Fmi2 => FmiVersion::Fmi2,
-            Edition::Fmi3(_) => FmiVersion::Fmi3,
-        }
-    }
-
-    /// Where its archives go under the packager's output folder (target/ by default): fmu/,
-    /// fmu3/, fmu3/scalars/.
-    pub fn folder(self, out: &Path) -> PathBuf {
-        match self {
-            Edition::Fmi2 => out.join("fmu"),
-            Edition::Fmi3(Flavour::Arrays) => out.join("fmu3"),
-            Edition::Fmi3(Flavour::Scalars) => out.join("fmu3").join("scalars"),
-        }
-    }
-
-    /// Every edition, in the order the packager writes them.
-    pub const ALL: [Edition; 3] = [Edition::Fmi2, Edition::Fmi3(Flavour::Arrays), Edition::Fmi3(Flavour::Scalars)];
-}
+pub use ftc_fmu::fmu::edition::Edition;
 
 /// FMI 3.0's platform tuple for an FMI 2.0 platform folder.
 fn platform_folder(version: FmiVersion, fmi2_platform: &str) -> Result<&'static str, String> {
@@ -67,17 +31,27 @@ fn platform_folder(version: FmiVersion, fmi2_platform: &str) -> Result<&'static 
     }
 }
 
-/// Writes `<out_dir>/<modelIdentifier>.fmu` and returns its path.
-pub fn write(
+/// An FMU a run writes: its folder under the output folder (see [`Edition::folder`]), its file
+/// name and the archive.
+pub struct Archive {
+    pub folder: String,
+    pub name: String,
+    pub bytes: Vec<u8>,
+}
+
+/// The file name of the model's archive: `<modelIdentifier>.fmu`.
+pub fn file_name(d: &ModelDescription) -> String {
+    format!("{}.fmu", d.model_identifier)
+}
+
+/// The model's archive, for the packager to write (output.rs) as [`file_name`].
+pub fn archive(
     edition: Edition,
     d: &ModelDescription,
     page: &Page,
     binaries: &[Binary],
-    out_dir: &Path,
     resources: &[(String, Vec<u8>)],
-) -> Result<PathBuf, Box<dyn std::error::Error>> {
-    std::fs::create_dir_all(out_dir)?;
-    let path = out_dir.join(format!("{}.fmu", d.model_identifier));
+) -> Result<Vec<u8>, Box<dyn std::error::Error>> {
     let xml = match edition {
         Edition::Fmi2 => xml::fmi2::model_description(d),
         Edition::Fmi3(flavour) => xml::fmi3::model_description(d, flavour),
@@ -87,7 +61,7 @@ pub fn write(
         folders.push((platform_folder(edition.version(), b.platform)?, b));
     }
     let platforms: Vec<&str> = folders.iter().map(|(folder, _)| *folder).collect();
-    let mut zip = zip::ZipWriter::new(std::fs::File::create(&path)?);
+    let mut zip = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
     // A fixed timestamp keeps the archive reproducible.
     let options = SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
@@ -111,6 +85,5 @@ pub fn write(
         zip.start_file(format!("resources/{name}"), options)?;
         zip.write_all(bytes)?;
     }
-    zip.finish()?;
-    Ok(path)
+    Ok(zip.finish()?.into_inner())
 }
