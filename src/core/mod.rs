@@ -2,6 +2,7 @@
 //! over the number of joints `N`; the paper's 2-DOF arm is one [`Manipulator`] implementation.
 
 pub mod arm2;
+pub mod arm_state;
 pub mod chain;
 pub mod closed_loop;
 pub mod control;
@@ -23,5 +24,6 @@ pub mod stick_slip;
 pub mod trajectory;
 pub mod tuning;
 pub mod uncertainty;
+pub mod work;
 
 pub use manipulator::{Manipulator, Matrix, Vector};

@@ -16,6 +16,7 @@ use super::entry::ModelEntry;
 use super::joints::{read, write};
 use super::plant::{self as p, SimulatedArm, TrueArm};
 use crate::core::monitor::{Monitor, MonitorSettings};
+use crate::core::work::Work;
 use crate::fmu::codec::{StateReader, StateWriter};
 use crate::fmu::compose::{compose, Layout, Part, Wire};
 use crate::fmu::declaration::{Declaration, Entry, NoFacts, ALL_VARIANTS};
@@ -181,6 +182,19 @@ impl<const N: usize, W: Wiring<N>> ClosedLoop<N, W> {
     pub const LAYOUT: Layout<2> = layout(&Self::CONTROLLER, &Self::PLANT);
     const SLOTS: Slots<N> = Slots::of(&Self::CONTROLLER, &Self::PLANT, &monitor(N));
 
+    /// What one call may take at the controller's sample period `period`: the ticks (each a
+    /// controller tick and the plant's substeps over one period, at their costs without a change
+    /// of mode), and the evaluations of the plant's dynamics (core::work) over them.
+    pub fn budget(period: f64) -> (u64, u64) {
+        let substeps_per_tick = (period / p::MAX_SUBSTEP).ceil().max(1.0);
+        let tick_ns =
+            <W::Controller as NominalArm<N>>::TICK_NS + substeps_per_tick * <W::Plant as TrueArm<N>>::SUBSTEP_NS;
+        let most = p::within_budget(tick_ns, c::MAX_TICKS_PER_CALL);
+        // A step off the tick grid has one piece more than it has ticks, and a piece a rounding
+        // longer than its substeps' multiple ((t + period) − t > period) takes one substep more.
+        (most, p::work_limit((most + 1) * (substeps_per_tick as u64 + 1), N))
+    }
+
     /// The monitor's settings: its parameters, and the onset of the plant's active fault.
     fn monitor_settings(own: Values, plant: Values) -> Result<MonitorSettings, String> {
         let s = &Self::SLOTS;
@@ -300,13 +314,12 @@ impl<const N: usize, W: Wiring<N>> Model for ClosedLoop<N, W> {
         _: &Exchange,
     ) -> Result<Option<StepWarning>, StepRefusal> {
         // Refused up front, before any piece is taken: the ticks the budget of a call pays for,
-        // each a controller tick and the plant's substeps over one sample period.
+        // each a controller tick and the plant's substeps over one sample period; the plant's
+        // meter bounds what its changes of mode cost beyond.
         let clock = self.controller.clock();
-        let substeps_per_tick = (clock.period / p::MAX_SUBSTEP).ceil().max(1.0);
-        let tick_ns =
-            <W::Controller as NominalArm<N>>::TICK_NS + substeps_per_tick * <W::Plant as TrueArm<N>>::SUBSTEP_NS;
-        let most = p::within_budget(tick_ns, c::MAX_TICKS_PER_CALL);
+        let (most, plant_work) = Self::budget(clock.period);
         c::ticks_within_cap(&clock, time, h, most).map_err(|r| prefixed("controller", r))?;
+        let mut work = Work::within(plant_work, time);
         let (mut controller, mut plant) = (self.controller.clone(), self.plant.clone());
         let mut monitor = self.monitor;
         let (mut parts, _) = Self::LAYOUT.split_mut(values);
@@ -343,7 +356,7 @@ impl<const N: usize, W: Wiring<N>> Model for ClosedLoop<N, W> {
             // none (each torque reaches the plant at its tick, no delay is possible).
             controller.do_step(cv.reborrow(), t, piece, &GAUSS_SEIDEL).map_err(|r| prefixed("controller", r))?;
             // The sensor samples at the ticks; a piece that ends between them keeps its reading.
-            plant.integrate(pv.as_values(), t, piece, last && !ends_on_it).map_err(|r| prefixed("plant", r))?;
+            plant.integrate(pv.as_values(), t, piece, last && !ends_on_it, &mut work).map_err(|r| prefixed("plant", r))?;
             if last {
                 break;
             }
