@@ -12,4 +12,5 @@ mod models {
     pub mod plant;
     pub mod robots;
     pub mod urdf_files;
+    pub mod work_bound;
 }

@@ -5,17 +5,12 @@
 //! at most its `WORK_LIMIT`, a Discard is followed by success with the step it names, and a joint
 //! held by exactly its friction costs what a held joint costs (no search, no chattering).
 
-mod common;
-
-use common::{callbacks, last_message, longest_step, DISCARD, OK};
-use fmi_sys::fmi2::*;
+use crate::host::FmuState;
+use crate::host::{last_message, longest_step, scratch_root, Host, Model, Pair, Status, Version, DISCARD, OK};
 use ftc_fmu::core::work::evaluations_on_this_thread;
-use ftc_fmu::fmi2::*;
-use ftc_fmu::fmu::description::ModelDescription;
 use ftc_fmu::models::plant::{EVALUATIONS_PER_SUBSTEP, MAX_SUBSTEP};
 use ftc_fmu::models::robot::{self, RobotClosedLoop, RobotPlant, RobotSpec, Role};
 use proptest::prelude::*;
-use std::ffi::CString;
 use std::path::PathBuf;
 use std::sync::Mutex;
 
@@ -36,103 +31,73 @@ fn planar_urdf(n: usize) -> String {
     text + "</robot>"
 }
 
-/// The planar arm of `n` joints as the packager makes it, and a resources folder holding it.
+/// The planar arm of `n` joints as the packager makes it, and a resources folder holding it as
+/// its FMUs carry it.
 fn planar(n: usize) -> (RobotSpec, PathBuf) {
     let name = format!("Planar{n}");
-    let urdf = planar_urdf(n);
     let file = format!("planar{n}.urdf");
-    let spec = RobotSpec::new(&file, &urdf, Some(&name), None).expect("the planar arm is a valid URDF");
-    (spec, common::robot_resources((&name, &file, &urdf)))
+    let spec = RobotSpec::new(&file, &planar_urdf(n), Some(&name), None).expect("the planar arm is a valid URDF");
+    let dir = scratch_root().join(format!("ftc-fmu-work-bound-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join(robot::URDF_RESOURCE), &spec.urdf).unwrap();
+    std::fs::write(dir.join(robot::SETTINGS_RESOURCE), spec.settings()).unwrap();
+    (spec, dir)
 }
 
-/// An FMI 2.0 instance of a robot FMU, freed on drop; the host's callbacks are leaked (a few
-/// bytes per instance) so that they outlive it.
+/// An FMI 2.0 instance of a robot FMU on the test host (freed on drop), its calls expected OK
+/// except the steps, whose status and work the tests judge.
 struct Instance {
-    c: fmi2Component,
-    name: String,
-    description: &'static ModelDescription,
+    host: Box<dyn Host>,
 }
 
 impl Instance {
     fn new(role: Role, joints: usize, name: &str) -> Instance {
         let (spec, resources) = planar(joints);
-        let description = &robot::interface(role, &spec).description;
-        let guid = CString::new(description.guid.as_str()).unwrap();
-        let location = CString::new(format!("file://{}", resources.display())).unwrap();
-        let cname = CString::new(name).unwrap();
-        let callbacks: &'static fmi2CallbackFunctions = Box::leak(Box::new(callbacks()));
-        let c = unsafe {
-            fmi2Instantiate(
-                cname.as_ptr(),
-                fmi2Type_fmi2CoSimulation,
-                guid.as_ptr(),
-                location.as_ptr(),
-                callbacks,
-                0,
-                0,
-            )
-        };
-        assert!(!c.is_null(), "{:?}", common::messages(name));
-        assert_eq!(unsafe { fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) }, OK);
-        Instance { c, name: name.to_string(), description }
+        let model = Model::of_robot(spec, role, Some(&resources));
+        Instance { host: Pair { version: Version::Fmi2, model }.instantiate(name) }
     }
 
-    fn vr(&self, name: &str) -> u32 {
-        let scalar = self.description.scalar_named(name);
-        scalar.unwrap_or_else(|| panic!("no variable {name}")).value_reference
+    fn message(&self) -> String {
+        last_message(self.host.name())
     }
 
     fn set_reals(&self, values: &[(String, f64)]) {
-        let vr: Vec<u32> = values.iter().map(|(n, _)| self.vr(n)).collect();
+        let names: Vec<&str> = values.iter().map(|(n, _)| n.as_str()).collect();
         let x: Vec<f64> = values.iter().map(|(_, x)| *x).collect();
-        let status = unsafe { fmi2SetReal(self.c, vr.as_ptr(), vr.len(), x.as_ptr()) };
-        assert_eq!(status, OK, "{}", last_message(&self.name));
+        assert_eq!(self.host.set_f64(&names, &x), OK, "{}", self.message());
     }
 
     fn set_boolean(&self, name: &str, x: bool) {
-        let status = unsafe { fmi2SetBoolean(self.c, [self.vr(name)].as_ptr(), 1, [x as i32].as_ptr()) };
-        assert_eq!(status, OK, "{}", last_message(&self.name));
+        assert_eq!(self.host.set_bool(&[name], &[x]), OK, "{}", self.message());
     }
 
     fn initialise(&self) {
-        unsafe {
-            assert_eq!(fmi2EnterInitializationMode(self.c), OK, "{}", last_message(&self.name));
-            assert_eq!(fmi2ExitInitializationMode(self.c), OK, "{}", last_message(&self.name));
-        }
+        self.host.initialise();
     }
 
     fn get_real(&self, name: &str) -> f64 {
-        let mut x = f64::NAN;
-        let status = unsafe { fmi2GetReal(self.c, [self.vr(name)].as_ptr(), 1, &mut x) };
-        assert_eq!(status, OK, "{}", last_message(&self.name));
-        x
+        self.host.get_f64(&[name])[0]
     }
 
-    /// One fmi2DoStep and the evaluations of the dynamics it did.
-    fn step(&self, t: f64, h: f64) -> (fmi2Status, u64) {
+    /// One doStep and the evaluations of the dynamics it did.
+    fn step(&self, t: f64, h: f64) -> (Status, u64) {
         let before = evaluations_on_this_thread();
-        let status = unsafe { fmi2DoStep(self.c, t, h, 1) };
+        let status = self.host.do_step(t, h).status;
         (status, evaluations_on_this_thread() - before)
     }
 
-    fn save(&self) -> fmi2FMUstate {
-        let mut s: fmi2FMUstate = std::ptr::null_mut();
-        assert_eq!(unsafe { fmi2GetFMUstate(self.c, &mut s) }, OK);
+    fn save(&self) -> FmuState {
+        let mut s = FmuState::NULL;
+        assert_eq!(self.host.get_state_into(&mut s), OK, "{}", self.message());
         s
     }
 
-    fn restore(&self, s: fmi2FMUstate) {
-        assert_eq!(unsafe { fmi2SetFMUstate(self.c, s) }, OK, "{}", last_message(&self.name));
+    fn restore(&self, s: FmuState) {
+        assert_eq!(self.host.set_state(s), OK, "{}", self.message());
     }
 
-    fn free(&self, mut s: fmi2FMUstate) {
-        assert_eq!(unsafe { fmi2FreeFMUstate(self.c, &mut s) }, OK);
-    }
-}
-
-impl Drop for Instance {
-    fn drop(&mut self) {
-        unsafe { fmi2FreeInstance(self.c) }
+    fn free(&self, mut s: FmuState) {
+        assert_eq!(self.host.free_state_raw(&mut s), OK, "{}", self.message());
     }
 }
 
@@ -190,17 +155,17 @@ fn bounded_step(f: &Instance, role: Role, joints: usize, t: f64, h: f64, what: &
     let reached = match status {
         OK => t + h,
         DISCARD => {
-            let message = last_message(&f.name);
+            let message = f.message();
             let named = longest_step(&message);
             assert!(named > 0.0 && named < h, "{what}: {message}");
             f.restore(saved);
             let (status, done) = f.step(t, named);
-            assert_eq!(status, OK, "{what}: the step of {named} s a Discard named: {}", last_message(&f.name));
+            assert_eq!(status, OK, "{what}: the step of {named} s a Discard named: {}", f.message());
             assert!(done <= limit, "{what}: the named step of {named} s did {done} evaluations, beyond {limit}");
             note_ratio(done, limit, named, what);
             t + named
         }
-        other => panic!("{what}: status {other} for a step of {h} s: {}", last_message(&f.name)),
+        other => panic!("{what}: status {other:?} for a step of {h} s: {}", f.message()),
     };
     f.free(saved);
     let prefix = if role == Role::ClosedLoop { "plant." } else { "" };
@@ -235,14 +200,17 @@ fn arm_at_rest(role: Role, joints: usize, name: &str, coulomb: f64, q0: &[f64], 
 fn longest_step_within_the_bound(f: &Instance, role: Role, joints: usize, what: &str) -> (f64, u64) {
     let saved = f.save();
     let (status, done) = f.step(0.0, 1e7);
-    assert_eq!((status, done), (DISCARD, 0), "{what}: {}", last_message(&f.name));
-    let longest = longest_step(&last_message(&f.name));
+    assert_eq!((status, done), (DISCARD, 0), "{what}: {}", f.message());
+    let longest = longest_step(&f.message());
     f.restore(saved);
     f.free(saved);
     let (status, done) = f.step(0.0, longest);
-    assert_eq!(status, OK, "{what}: the step of {longest} s the Discard named: {}", last_message(&f.name));
+    assert_eq!(status, OK, "{what}: the step of {longest} s the Discard named: {}", f.message());
     let limit = work_limit(role, joints);
     assert!(done <= limit, "{what}: {done} evaluations for a step of {longest} s, beyond the bound of {limit}");
+    // The meter sees the step: at least one evaluation of the dynamics per substep.
+    let substeps = (longest / MAX_SUBSTEP).floor() as u64;
+    assert!(done >= substeps, "{what}: {done} evaluations counted for the {substeps} substeps of {longest} s");
     note_ratio(done, limit, longest, what);
     (longest, done)
 }
