@@ -30,7 +30,8 @@ mod ssp;
 
 use documentation::Page;
 use fmu::{Archive, Binary, Edition};
-use ftc_fmu::models::registry::{ModelEntry, MODELS};
+use ftc_fmu::models::entry::ModelEntry;
+use ftc_fmu::models::registry::MODELS;
 use ftc_fmu::models::robot::RobotSpec;
 use ftc_fmu::urdf::Ends;
 use output::Out;
