@@ -12,6 +12,7 @@ pub mod plant;
 pub mod presets;
 pub mod registry;
 pub mod robot;
+pub mod robot_tuning;
 pub mod system;
 
 use crate::core::arm2::TwoLinkArm;
