@@ -69,6 +69,13 @@ fn the_papers_arm_from_its_urdf_runs_the_loop_of_the_papers_fmus() {
     let (robot_controller, robot_plant) =
         (Fmu::new(Which::PaperUrdfController, "urdf-c"), Fmu::new(Which::PaperUrdfPlant, "urdf-p"));
     configure_fault(&robot_plant);
+    // The robot FMUs' own defaults (the exact observer, the packager's epsilon, effort limits)
+    // set back to the paper's (epsilon first: forward Euler is refused at the chosen one), so that
+    // only the dynamics differ.
+    assert_eq!(robot_controller.set_real(&["epsilon"], &[0.01]), OK);
+    assert_eq!(robot_controller.set_integer(&["observer_discretisation"], &[0]), OK);
+    assert_eq!(robot_controller.set_boolean(&["saturate"], &[false]), OK);
+    assert_eq!(robot_plant.set_boolean(&["actuator.saturate"], &[false]), OK);
     for f in [&controller, &plant, &robot_controller, &robot_plant] {
         start(f);
     }

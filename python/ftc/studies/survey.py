@@ -640,6 +640,14 @@ does not also gives the fault-free RMSE of the same run with the plant's `fricti
 `friction.coulomb` (the URDF's `<dynamics damping friction>`) set to 0, and the packager's note
 where the damping acts faster than the 1 ms sample period.
 
+Against the core-only study (results/controller_study.md): the FMUs' observer starts the paper's
+way, its velocity estimate at 0 while the plant moves at the reference's velocity, where the
+core study starts the observer on the reference; the transient decays with the slow tracking
+pole (−2.5 1/s) and is not gone at 1 s, so a fault-free RMSE here is above the core's (UR5:
+3e-5 here, 7.5e-7 on the core; the same FMUs give 7.5e-7 over 3 s ≤ t ≤ 6 s). The abrupt runs
+are measured from 1 s here, from the onset there. No row here is run on a reference scaled into
+the effort limits (the core study's second table does that).
+
 {columns}
 """
 COLUMNS = (
