@@ -1,6 +1,4 @@
-//! What both extreme-value tests use (tests/hostile_input.rs for FMI 2.0,
-//! tests/fmi3_hostile_input.rs for FMI 3.0): the liveness check and the extreme floats.
-#![allow(dead_code)]
+//! What the extreme-value tests use: the liveness check and the extreme floats.
 
 use proptest::prelude::*;
 use std::sync::mpsc;
