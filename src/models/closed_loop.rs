@@ -356,7 +356,9 @@ impl<const N: usize, W: Wiring<N>> Model for ClosedLoop<N, W> {
             // none (each torque reaches the plant at its tick, no delay is possible).
             controller.do_step(cv.reborrow(), t, piece, &GAUSS_SEIDEL).map_err(|r| prefixed("controller", r))?;
             // The sensor samples at the ticks; a piece that ends between them keeps its reading.
-            plant.integrate(pv.as_values(), t, piece, last && !ends_on_it, &mut work).map_err(|r| prefixed("plant", r))?;
+            plant
+                .integrate(pv.as_values(), t, piece, last && !ends_on_it, &mut work)
+                .map_err(|r| prefixed("plant", r))?;
             if last {
                 break;
             }
