@@ -22,9 +22,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 from fmpy import extract, instantiate_fmu, read_model_description
+from fmpy.fmi2 import printLogMessage
 
 from ftc import master
 from packaged import FMU_DIR
+from test_host_view import Recorder
 
 ROOT = Path(__file__).resolve().parents[2]
 URDF = ROOT / "tests" / "urdf" / "friction_heavy_arm.urdf"
@@ -196,22 +198,20 @@ def test_a_friction_heavy_arm_tracks_within_1e_3_with_the_defaults(fmus):
 def test_the_exact_observer_takes_epsilon_0_001_at_1_ms_and_forward_euler_is_refused(fmus):
     exact = _rmse(fmus, {"epsilon": 0.001, "observer_discretisation": 1, "sample_period": 1e-3}, stop=2.0)
     assert np.isfinite(exact) and exact <= TRACKS, exact
-    # Forward Euler at that epsilon: the set is refused, and the logger says why.
-    controller = str(fmus[0])
-    md = read_model_description(controller)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    folder, said = extract(controller), []
+    # Forward Euler at that epsilon: the set is refused, and the logger says why. The logger is
+    # test_host_view's Recorder: fmpy keeps a Python logger in one process-wide slot, and one
+    # freed after its test (as instantiate_fmu's would be) crashes the next instance that logs.
+    recorder = Recorder()
+    c = master.Slave(fmus[0], "euler-refused", logger=recorder.callbacks)
     try:
-        fmu = instantiate_fmu(folder, md, logger=lambda env, name, status, category, message: said.append(message))
-        try:
-            fmu.setupExperiment(startTime=0.0)
-            fmu.enterInitializationMode()
-            fmu.setReal([vr["epsilon"]], [0.001])
-            with pytest.raises(Exception, match="status 3"):
-                fmu.setInteger([vr["observer_discretisation"]], [0])
-        finally:
-            fmu.freeInstance()
+        c.fmu.setupExperiment(startTime=0.0)
+        c.fmu.enterInitializationMode()
+        c.set({"epsilon": 0.001})
+        with pytest.raises(Exception, match="status 3"):
+            c.set({"observer_discretisation": 0})
     finally:
-        shutil.rmtree(folder, ignore_errors=True)
-    said = " ".join(m.decode() if isinstance(m, bytes) else str(m) for m in said)
+        c.fmu.freeInstance()
+        c.remove_unzipped()
+        Recorder(log=printLogMessage)  # fmpy's default printer owns the slot again
+    said = " ".join(message for _, _, message in recorder.messages)
     assert "forward-Euler stability limit" in said and "observer_discretisation = 1" in said, said
