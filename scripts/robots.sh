@@ -1,12 +1,11 @@
 #!/usr/bin/env bash
-# Every URDF of example-robot-data (69 files), then of pybullet_data, through the release
-# packager and the robot FMUs with their defaults: one row per file in results/robots_all.md
-# (pybullet_data: results/robots_pybullet.md): the chain (the file's arm on a torso, else the
-# packager's defaults, else the first candidate tip where those are ambiguous); packaged or
-# refused and why; fault-free RMSE under the proposed law, with the plant's friction as the
-# URDF's and 10 % above and below; abrupt-fault RMSE under CTC, CTC-ESO and the proposed law.
-# The header of each file says how; python/ftc/studies/survey.py (python -m ftc.studies.survey
-# --results) does it, and appends its time to results/logs/ (not committed).
+# Every URDF of example-robot-data (69 files) through the release packager and the paper's
+# controller: one row per file in results/robots_all.md (the chain: the file's arm on a torso,
+# else the packager's defaults, else the first candidate tip where those are ambiguous; packaged
+# or refused and why; fault-free RMSE under the proposed law and abrupt-fault RMSE under CTC and
+# the proposed law, with the URDF's damping and the paper's gains). The header of the file says
+# how; python/ftc/studies/survey.py (python -m ftc.studies.survey --results) does it, and appends
+# its time to results/logs/robots_all.log (not committed: the table holds only what reproduces).
 # A few minutes on two cores.
 # PYTHON overrides the interpreter (default .venv/bin/python).
 set -euo pipefail
@@ -20,4 +19,3 @@ if [ ! -x target/release/package ] || [ ! -x "$PYTHON" ]; then
 fi
 mkdir -p results
 "$PYTHON" -m ftc.studies.survey --results --out results/robots_all.md
-"$PYTHON" -m ftc.studies.survey --results --collection pybullet_data --out results/robots_pybullet.md

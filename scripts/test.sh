@@ -45,7 +45,6 @@ package_robots() {
   cargo run --release --quiet --bin package -- --urdf "$robots/xarm_description/urdf/xarm7.urdf" --name Xarm7
   cargo run --release --quiet --bin package -- --urdf "$robots/z1_description/urdf/z1.urdf" --name Z1
   cargo run --release --quiet --bin package -- --urdf tests/urdf/pitfalls/prismatic.urdf --name Prism
-  cargo run --release --quiet --bin package -- --urdf tests/urdf/friction_heavy_arm.urdf --name FrictionHeavy
 }
 phase robots package_robots
 # The chain tool the pinocchio comparisons run (no test builds anything: one missing fails with this command).

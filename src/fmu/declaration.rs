@@ -31,8 +31,7 @@ pub struct Entry {
     pub variability: Variability,
     /// The start value, or one per element; the last one repeats.
     pub start: &'static [f64],
-    /// A start that the arm supplies (see [`Facts::joint_start`], [`Facts::vector_start`] and
-    /// [`Facts::scalar_start`]),
+    /// A start that the arm supplies (see [`Facts::joint_start`] and [`Facts::vector_start`]),
     /// where it has one.
     pub start_from: Option<&'static str>,
     pub min: f64,
@@ -148,10 +147,6 @@ pub trait Facts {
     }
     /// Element k of a vector's start that `key` names, if the arm has one.
     fn vector_start(&self, _k: usize, _key: &str) -> Option<f64> {
-        None
-    }
-    /// The start of a scalar that `key` names, if the arm has one.
-    fn scalar_start(&self, _key: &str) -> Option<f64> {
         None
     }
     /// The text with the arm's placeholders ({tip}, {base}) filled in.
@@ -288,12 +283,7 @@ impl Declaration {
             let first = scalars.len();
             for k in 0..size {
                 let (name, unit, description, start) = match e.shape {
-                    Shape::Scalar => (
-                        e.base.to_string(),
-                        e.unit,
-                        facts.place(e.description),
-                        e.start_from.and_then(|key| facts.scalar_start(key)).unwrap_or(nth(e.start, 0)),
-                    ),
+                    Shape::Scalar => (e.base.to_string(), e.unit, facts.place(e.description), nth(e.start, 0)),
                     Shape::Vector(_) => (
                         format!("{}[{}]", e.base, k + 1),
                         each(&units, k),

@@ -49,31 +49,6 @@ pub trait NominalArm<const N: usize>: Debug + Clone + PartialEq + Send + 'static
     const TICK_NS: f64;
     fn nominal(resources: Self::Resources, values: Values) -> Result<Self::Arm, String>;
     fn trajectory(t: f64) -> Option<Reference<N>>;
-    /// The friction the nominal model knows and how the observer steps over a sample
-    /// (docs/equations.md §11, §12, §16). The paper's controller knows no friction and steps
-    /// forward Euler (eq. 5 as the paper runs it); a robot's reads its own parameters.
-    fn observer_model(_values: Values) -> Result<(NominalFriction<N>, Discretisation), String> {
-        Ok((NominalFriction::none(), Discretisation::ForwardEuler))
-    }
-}
-
-/// How the observer (eq. 5) advances over a sample: the codes of `observer_discretisation`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Discretisation {
-    /// 0: one forward-Euler step (the paper's), stable only below its step limit.
-    ForwardEuler,
-    /// 1: the zero-order-hold transition of eq. 5's linear part, stable for any ε and T.
-    Exact,
-}
-
-impl Discretisation {
-    pub fn of_code(code: i32) -> Result<Self, String> {
-        match code {
-            0 => Ok(Discretisation::ForwardEuler),
-            1 => Ok(Discretisation::Exact),
-            other => Err(format!("observer_discretisation = {other} is not forward Euler (0) or exact (1)")),
-        }
-    }
 }
 
 /// Where the controller's variables sit in its values: constants of its declaration, the same
@@ -226,31 +201,19 @@ fn configure<const N: usize, K: NominalArm<N>>(
         other => return Err(format!("observer_form = {other} is not paper (1) or bandwidth (2)")),
     };
     let sample_period = r[slots.sample_period];
-    let (friction, discretisation) = K::observer_model(values)?;
-    let euler = discretisation == Discretisation::ForwardEuler;
-    // The exact observer is stable for any sample period: only forward Euler has a limit (§12).
-    if !euler && !(sample_period > 0.0) {
-        return Err(format!("sample_period = {} s must be positive", Num(sample_period)));
-    }
-    if euler && !(sample_period > 0.0 && sample_period < step_limit) {
+    if !(sample_period > 0.0 && sample_period < step_limit) {
         return Err(format!(
             "sample_period = {} s is not below the forward-Euler stability limit {} s of the observer \
              (a1 = {}, a2 = {}, a3 = {}): the observer would diverge; lower sample_period, or the observer's \
-             bandwidth (with observer_form = bandwidth, omega_o must stay below 2/sample_period = {} rad/s){}",
+             bandwidth (with observer_form = bandwidth, omega_o must stay below 2/sample_period = {} rad/s)",
             Num(sample_period),
             Num(step_limit),
             Num(observer.a1),
             Num(observer.a2),
             Num(observer.a3),
-            Num(2.0 / sample_period),
-            if K::VARIANT == PAPER {
-                ""
-            } else {
-                ", or set observer_discretisation = 1 (exact: stable for any sample_period)"
-            }
+            Num(2.0 / sample_period)
         ));
     }
-    let sampling = if euler { Sampling::euler(sample_period) } else { Sampling::exact(&observer, sample_period)? };
     let tracking = match integer[slots.gain_form] {
         PAPER_FORM => TrackingGains::new(r[slots.kp], r[slots.kv])?,
         BANDWIDTH => TrackingGains::bandwidth(r[slots.omega_c])?,
@@ -285,8 +248,8 @@ fn configure<const N: usize, K: NominalArm<N>>(
         observer,
         filter_time_constant: r[slots.tau_f],
         torque_limit,
-        friction,
-        sampling,
+        friction: NominalFriction::none(),
+        sampling: Sampling::euler(sample_period),
     };
     Ok(Config { core, external_reference, ramp_time: r[slots.ramp_time], sample_period, delayed_input })
 }

@@ -22,12 +22,6 @@ pub const FRICTION: &str = "friction";
 pub const ZERO: &str = "zero";
 /// Key of a vector start a URDF supplies: gravity in the chain's base frame.
 pub const GRAVITY: &str = "gravity";
-/// Keys of scalar starts the packager chooses for a chain (models/robot_tuning.rs,
-/// docs/equations.md §16): the observer's ε, the sample period, and whether the effort limits
-/// are on (every joint of the chain states one).
-pub const CHOSEN_EPSILON: &str = "chosen epsilon";
-pub const CHOSEN_PERIOD: &str = "chosen sample period";
-pub const EFFORT_LIMITS: &str = "effort limits";
 
 /// What the observer gains in effect are computed from.
 const OBSERVER_GAINS: &[&str] = &["gamma1", "gamma2", "gamma3", "epsilon", "observer_form", "omega_o"];
@@ -122,7 +116,7 @@ pub const CONTROLLER: &[Entry] = &[
         .describe("Observer gain gamma2: a2 = gamma2/epsilon^2 (eq. 5)"),
     Entry::real("gamma3").parameter().tunable().start(&[7.0]).min(0.0)
         .describe("Observer gain gamma3: a3 = gamma3/epsilon^3 (eq. 5)"),
-    Entry::real("epsilon").parameter().tunable().start(&[0.01]).range(0.0, 1.0).start_from(CHOSEN_EPSILON)
+    Entry::real("epsilon").parameter().tunable().start(&[0.01]).range(0.0, 1.0)
         .describe("Observer bandwidth parameter epsilon, 0 < epsilon < 1 (smaller is faster)"),
     Entry::real("kp").parameter().tunable().start(&[500.0]).min(0.0).unit("1/s2")
         .describe("Proportional gain of the computed-torque law"),
@@ -162,7 +156,7 @@ pub const CONTROLLER: &[Entry] = &[
         .describe("Tracking bandwidth, used when gain_form = bandwidth"),
     Entry::real("tau_f").parameter().tunable().min(0.0).unit("s")
         .describe("Time constant of a first-order low-pass on the proposed law's a2 (q - q_hat) term (0 = no filter)"),
-    Entry::boolean("saturate").parameter().tunable().start_from(EFFORT_LIMITS)
+    Entry::boolean("saturate").parameter().tunable()
         .describe("Clip the commanded torque to [-tau_max, tau_max]; the observer is fed the clipped torque"),
     Entry::real("tau_max").per_joint().parameter().tunable().start(&[150.0]).min(0.0).unit("N.m").start_from(EFFORT)
         .describe("Torque limit of joint {i} (when saturate)"),
@@ -174,10 +168,8 @@ pub const CONTROLLER: &[Entry] = &[
         .describe("Proportional gain in effect"),
     Entry::real("kv_used").calculated().unit("1/s").depends_on(&["kv", "gain_form", "omega_c"])
         .describe("Velocity gain in effect"),
-    Entry::real("sample_period").parameter().start(&[0.001]).range(1e-06, 1.0).unit("s").only(PAPER)
+    Entry::real("sample_period").parameter().start(&[0.001]).range(1e-06, 1.0).unit("s")
         .describe("The controller's own sample period: it ticks at startTime + n*sample_period whatever the communication step; the observer takes one forward-Euler step per tick, which must stay below its stability limit"),
-    Entry::real("sample_period").parameter().start(&[0.001]).range(1e-06, 1.0).unit("s").only(CHAIN).start_from(CHOSEN_PERIOD)
-        .describe("The controller's own sample period: it ticks at startTime + n*sample_period whatever the communication step; the observer steps over each tick as observer_discretisation says (forward Euler only below its stability limit)"),
     Entry::integer("input_delay").parameter().range(0.0, 1.0)
         .describe("Samples by which the measured q lags: 0 = the q set at a communication point is q at that point (a Gauss-Seidel master), 1 = it is q one sample earlier (a Jacobi master such as libcosim's, or a computation delay), and the controller compensates"),
     Entry::real("payload.mass").parameter().unit("kg").only(CHAIN)
@@ -186,16 +178,6 @@ pub const CONTROLLER: &[Entry] = &[
         .describe("Payload centre of mass in the nominal model, x in the frame of the tip link {tip}|Payload centre of mass in the nominal model, y in the frame of the tip link {tip}|Payload centre of mass in the nominal model, z in the frame of the tip link {tip}"),
     Entry::real("gravity").vector(3).parameter().start(&[0.0, 0.0, -9.81]).start_from(GRAVITY).unit("m/s2").only(CHAIN)
         .describe("Acceleration of free fall in the nominal model, x in the base frame {base} (URDF convention)|Acceleration of free fall in the nominal model, y in the base frame {base} (URDF convention)|Acceleration of free fall in the nominal model, z in the base frame {base} (URDF convention)"),
-    // Issue 22 phase 2 (docs/equations.md §11, §12, §16): a chain's controller models its URDF's
-    // friction and steps its observer exactly; the paper's controller has neither (Table 2).
-    Entry::real("model.viscous").per_joint().parameter().tunable().min(0.0).unit("N.m.s/rad").only(CHAIN).start_from(DAMPING)
-        .describe("Viscous friction coefficient b of joint {i} in the controller's nominal model, used in the law and the observer (start: the URDF's dynamics damping)"),
-    Entry::real("model.coulomb").per_joint().parameter().tunable().min(0.0).unit("N.m").only(CHAIN).start_from(FRICTION)
-        .describe("Coulomb friction Fc of joint {i} in the nominal model, modelled as Fc tanh(qdot_hat / model.friction_width) (start: the URDF's dynamics friction)"),
-    Entry::real("model.friction_width").parameter().tunable().start(&[0.001]).min(0.0).unit("rad/s").only(CHAIN)
-        .describe("Velocity scale w > 0 of the nominal Coulomb term Fc tanh(qdot_hat / w) (m/s on a prismatic joint); 0.1 leaves a joint sticking at reversals"),
-    Entry::integer("observer_discretisation").parameter().tunable().start(&[1.0]).range(0.0, 1.0).only(CHAIN)
-        .describe("How the observer (eq. 5) steps over a sample: 0 = forward Euler (the paper's; stable only for sample_period below its limit), 1 = exact (the zero-order-hold transition of its linear part, stable for any epsilon and sample_period)"),
 ];
 
 #[rustfmt::skip]
@@ -258,7 +240,7 @@ pub const PLANT: &[Entry] = &[
         .describe("Seed of the sensor noise generator (ChaCha8): equal seeds give equal noise sequences"),
     Entry::real("sensor.resolution").per_joint().parameter().min(0.0).unit("rad")
         .describe("Encoder resolution of joint {i}: the measured position is rounded to a multiple of it after the noise (0 = ideal)"),
-    Entry::boolean("actuator.saturate").parameter().start_from(EFFORT_LIMITS)
+    Entry::boolean("actuator.saturate").parameter()
         .describe("The actuators clip the torque input to [-actuator.tau_max, actuator.tau_max]"),
     Entry::real("actuator.tau_max").per_joint().parameter().start(&[150.0]).min(0.0).unit("N.m").start_from(EFFORT)
         .describe("Torque limit of the actuator of joint {i} (when actuator.saturate)"),
@@ -296,17 +278,6 @@ pub struct ArmFacts {
     pub tip: String,
     pub base: String,
     pub gravity: [f64; 3],
-    /// The controller's ε and sample period as the packager chose them (models/robot_tuning.rs);
-    /// None for the plant, which has neither.
-    pub chosen: Option<(f64, f64)>,
-}
-
-impl ArmFacts {
-    /// The effort limits are on by default where every joint states one (a made-up 150 N.m
-    /// limit on a joint that states none would be a model the URDF does not give).
-    pub fn effort_limits(&self) -> bool {
-        self.joints.iter().all(|j| j.effort.is_some_and(|e| e > 0.0))
-    }
 }
 
 /// A joint unit for a prismatic joint: metres for radians, newtons for newton-metres.
@@ -344,14 +315,6 @@ impl Facts for ArmFacts {
     }
     fn vector_start(&self, k: usize, key: &str) -> Option<f64> {
         (key == GRAVITY).then(|| self.gravity[k])
-    }
-    fn scalar_start(&self, key: &str) -> Option<f64> {
-        match key {
-            CHOSEN_EPSILON => self.chosen.map(|(epsilon, _)| epsilon),
-            CHOSEN_PERIOD => self.chosen.map(|(_, period)| period),
-            EFFORT_LIMITS => Some(if self.effort_limits() { 1.0 } else { 0.0 }),
-            _ => None,
-        }
     }
     fn place(&self, text: &str) -> String {
         text.replace("{tip}", &self.tip).replace("{base}", &self.base)

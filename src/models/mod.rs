@@ -12,7 +12,6 @@ pub mod plant;
 pub mod presets;
 pub mod registry;
 pub mod robot;
-pub mod robot_tuning;
 pub mod system;
 
 use crate::core::arm2::TwoLinkArm;

@@ -8,13 +8,11 @@
 //! resources and checks the GUID.
 
 use super::closed_loop::{self, ClosedLoop, Wiring};
-use super::controller::{Discretisation, NominalArm, SampledController};
+use super::controller::{NominalArm, SampledController};
 use super::declaration::{ArmFacts, JointFacts, CHAIN, CONTROLLER, PLANT};
 use super::joints::read;
 use super::plant::{SimulatedArm, TrueArm};
-use super::robot_tuning::{self, RobotTuning};
 use crate::core::chain::{Chain, JointKind, MassProperties};
-use crate::core::friction::NominalFriction;
 use crate::core::num::Num;
 use crate::core::trajectory::Reference;
 use crate::core::uncertainty::{FaultTiming, JointFault, JointUncertainty};
@@ -182,23 +180,8 @@ impl RobotSpec {
     }
 }
 
-/// What the packager chooses for this arm's controller (models/robot_tuning.rs): a pure function
-/// of the URDF, the same in the packager and in an instance.
-pub fn tuning(robot: &Robot) -> RobotTuning {
-    macro_rules! dispatch {
-        ($($n:literal)*) => {
-            match robot.joints.len() {
-                $($n => robot_tuning::tune::<$n>(robot),)*
-                n => RobotTuning::unsupported(n),
-            }
-        };
-    }
-    joint_counts!(dispatch)
-}
-
-/// What the declaration of `role` needs of this arm: the controller's ε and sample period are
-/// the packager's choice.
-fn facts(spec: &RobotSpec, role: Role) -> ArmFacts {
+/// What the declaration needs of this arm.
+fn facts(spec: &RobotSpec) -> ArmFacts {
     let r = &spec.robot;
     let joints = r
         .joints
@@ -211,11 +194,7 @@ fn facts(spec: &RobotSpec, role: Role) -> ArmFacts {
             friction: j.friction,
         })
         .collect();
-    let chosen = (role == Role::Controller).then(|| {
-        let t = tuning(r);
-        (t.epsilon, t.sample_period)
-    });
-    ArmFacts { joints, tip: r.tip.clone(), base: r.base.clone(), gravity: r.gravity.into(), chosen }
+    ArmFacts { joints, tip: r.tip.clone(), base: r.base.clone(), gravity: r.gravity.into() }
 }
 
 /// The interface of `role` for this arm: the declaration crossed with its joints (for the closed
@@ -237,23 +216,18 @@ pub fn describe(role: Role, spec: &RobotSpec) -> ModelDescription {
             spec.model_identifier(Role::Plant)
         ),
     };
-    let facts = facts(spec, role);
-    let controller = (role == Role::ClosedLoop).then(|| &interface(Role::Controller, spec).description);
-    let controller_period = match (&facts.chosen, controller) {
-        (Some((_, period)), _) => Some(*period),
-        (None, Some(c)) => c.scalar_named("sample_period").map(|s| s.start),
-        (None, None) => None,
-    };
+    let controller_period = Role::Controller.declaration(n).start("sample_period", 0);
     let header = Header {
         model_identifier: spec.model_identifier(role),
         description,
         experiment: Experiment { start: 0.0, stop: 30.0, step: 0.001 },
-        fixed_internal_step_size: controller_period,
+        fixed_internal_step_size: (role != Role::Plant).then_some(controller_period),
     };
-    let unsealed = match (role, controller) {
-        (Role::ClosedLoop, Some(controller)) => {
-            let plant = &interface(Role::Plant, spec).description;
-            let parts = closed_loop::parts(controller, plant);
+    let facts = facts(spec);
+    let unsealed = match role {
+        Role::ClosedLoop => {
+            let (controller, plant) = (describe(Role::Controller, spec), describe(Role::Plant, spec));
+            let parts = closed_loop::parts(&controller, &plant);
             let layout = closed_loop::layout(&Role::Controller.declaration(n), &Role::Plant.declaration(n));
             // The monitor's per-joint units follow the joints (m for a prismatic one).
             compose(header, &parts, &layout, &closed_loop::WIRES, &role.declaration(n), &facts)
@@ -371,33 +345,12 @@ impl<const N: usize> JointSlots<N> {
     }
 }
 
-/// Where a chain controller's friction model and observer step sit in its values.
-#[derive(Debug, Clone, Copy)]
-struct ModelSlots<const N: usize> {
-    viscous: [usize; N],
-    coulomb: [usize; N],
-    width: usize,
-    discretisation: usize,
-}
-
-impl<const N: usize> ModelSlots<N> {
-    const fn of(d: &Declaration) -> Self {
-        ModelSlots {
-            viscous: d.slots("model.viscous"),
-            coulomb: d.slots("model.coulomb"),
-            width: d.slot("model.friction_width", 0),
-            discretisation: d.slot("observer_discretisation", 0),
-        }
-    }
-}
-
 /// An arm from a URDF with N joints.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct UrdfArm<const N: usize>;
 
 impl<const N: usize> UrdfArm<N> {
     const NOMINAL: ChainSlots = ChainSlots::of(&Role::Controller.declaration(N));
-    const MODEL: ModelSlots<N> = ModelSlots::of(&Role::Controller.declaration(N));
     const TRUE: ChainSlots = ChainSlots::of(&Role::Plant.declaration(N));
     const JOINTS: JointSlots<N> = JointSlots::of(&Role::Plant.declaration(N));
 }
@@ -420,13 +373,6 @@ impl<const N: usize> NominalArm<N> for UrdfArm<N> {
 
     fn trajectory(_: f64) -> Option<Reference<N>> {
         None
-    }
-
-    fn observer_model(values: Values) -> Result<(NominalFriction<N>, Discretisation), String> {
-        let (s, r) = (&Self::MODEL, values.real);
-        let friction = NominalFriction::new(read(r, &s.viscous), read(r, &s.coulomb), r[s.width])
-            .map_err(|why| format!("model.viscous, model.coulomb, model.friction_width: {why}"))?;
-        Ok((friction, Discretisation::of_code(values.integer[s.discretisation])?))
     }
 }
 
@@ -472,7 +418,6 @@ pub type RobotClosedLoop<const N: usize> = ClosedLoop<N, UrdfArm<N>>;
 mod tests {
     use super::*;
     use crate::core::Manipulator;
-    use crate::fmu::model::Model;
     use crate::fmu::store::Store;
 
     const ARM: &str = include_str!("../../tests/urdf/three_joint_arm.urdf");
@@ -486,54 +431,6 @@ mod tests {
             store.real[slot] = x;
         }
         chain::<3>(&spec.robot, store.values(), &slots).unwrap()
-    }
-
-    fn start(d: &ModelDescription, name: &str) -> f64 {
-        d.scalar_named(name).unwrap_or_else(|| panic!("{name} is not declared")).start
-    }
-
-    #[test]
-    fn a_robot_controller_starts_from_its_urdfs_friction_the_exact_observer_and_the_packagers_choice() {
-        let spec = RobotSpec::new("three_joint_arm.urdf", ARM, Some("T"), None).unwrap();
-        let d = &interface(Role::Controller, &spec).description;
-        for (i, (b, fc)) in [(0.5, 0.1), (0.0, 0.0), (2.0, 0.0)].into_iter().enumerate() {
-            assert_eq!(start(d, &format!("model.viscous[{}]", i + 1)), b);
-            assert_eq!(start(d, &format!("model.coulomb[{}]", i + 1)), fc);
-        }
-        assert_eq!(start(d, "model.friction_width"), 1e-3);
-        assert_eq!(start(d, "observer_discretisation"), 1.0);
-        let chosen = tuning(&spec.robot);
-        assert!(chosen.chosen && chosen.check.is_some_and(|c| c.passes), "{chosen:?}");
-        assert_eq!((start(d, "epsilon"), start(d, "sample_period")), (chosen.epsilon, chosen.sample_period));
-        // Every joint states an effort: the limits are on in the controller and the plant.
-        assert_eq!(start(d, "saturate"), 1.0);
-        assert_eq!(start(&interface(Role::Plant, &spec).description, "actuator.saturate"), 1.0);
-        // The loop's parts keep the parts' starts.
-        let l = &interface(Role::ClosedLoop, &spec).description;
-        assert_eq!(start(l, "controller.epsilon"), chosen.epsilon);
-        assert_eq!(start(l, "plant.actuator.saturate"), 1.0);
-    }
-
-    #[test]
-    fn the_exact_observer_takes_any_sample_period_and_forward_euler_is_refused_beyond_its_limit() {
-        let spec = RobotSpec::new("three_joint_arm.urdf", ARM, Some("T"), None).unwrap();
-        let d = &interface(Role::Controller, &spec).description;
-        let mut store = Store::start(d);
-        let slot = |name: &str| d.scalar_named(name).unwrap().slot;
-        store.real[slot("epsilon")] = 0.001;
-        store.real[slot("sample_period")] = 1e-3;
-        let robot: &'static Robot = Box::leak(Box::new(spec.robot.clone()));
-        assert_eq!(RobotController::<3>::check(robot, store.values()), Ok(()));
-        store.integer[slot("observer_discretisation")] = 0;
-        let refused = RobotController::<3>::check(robot, store.values()).unwrap_err();
-        assert!(
-            refused.contains("forward-Euler stability limit") && refused.contains("observer_discretisation = 1"),
-            "{refused}"
-        );
-        store.integer[slot("observer_discretisation")] = 2;
-        assert!(RobotController::<3>::check(robot, store.values())
-            .unwrap_err()
-            .contains("observer_discretisation = 2"));
     }
 
     #[test]

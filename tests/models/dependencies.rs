@@ -7,7 +7,7 @@
 //! are not there (OMSimulator iterated the two-FMU loop on ArmPlant's).
 
 use crate::host::models::loops;
-use crate::host::{pairs, Causality, FmuState, Host, Kind, Pair, Variability, Variable, OK};
+use crate::host::{pairs, Causality, Host, Kind, Pair, Variability, Variable, OK};
 
 /// A nearby value `v` accepts, other than `x`.
 fn perturbed(v: &Variable, x: f64) -> Option<f64> {
@@ -47,17 +47,8 @@ fn observed(
             let before = read_all(f, unknowns);
             let x = f.get_number(element);
             let Some(y) = perturbed(known, x) else { continue };
-            // A value the model refuses (a gain beyond its limit, forward Euler beyond its
-            // stability limit) says nothing about dependencies; the refusal leaves the instance
-            // in Error, so it goes back to the state saved before the set.
-            let mut saved = FmuState::NULL;
-            assert_eq!(f.get_state_into(&mut saved), OK, "{}: {}", f.pair(), f.last_message());
-            let refused = f.set_number(element, y) != OK;
-            if refused {
-                assert_eq!(f.set_state(saved), OK, "{}: restoring after {element}: {}", f.pair(), f.last_message());
-            }
-            assert_eq!(f.free_state_raw(&mut saved), OK, "{}", f.pair());
-            if refused {
+            // A value the model refuses (a gain beyond its limit) says nothing about dependencies.
+            if f.set_number(element, y) != OK {
                 continue;
             }
             for ((vr, a), (_, b)) in before.iter().zip(read_all(f, unknowns)) {

@@ -54,13 +54,6 @@ fn the_papers_arm_from_its_urdf_runs_the_loop_of_the_papers_fmus() {
         let robot_controller = Pair::of(version, "PaperUrdfController").instantiate("urdf-c");
         let robot_plant = Pair::of(version, "PaperUrdfPlant").instantiate("urdf-p");
         configure_fault(&*robot_plant);
-        // The robot FMUs' own defaults (the exact observer, the packager's epsilon, effort limits)
-        // set back to the paper's (epsilon first: forward Euler is refused at the chosen one), so
-        // that only the dynamics differ.
-        assert_eq!(robot_controller.set_f64(&["epsilon"], &[0.01]), OK);
-        assert_eq!(robot_controller.set_i32(&["observer_discretisation"], &[0]), OK);
-        assert_eq!(robot_controller.set_bool(&["saturate"], &[false]), OK);
-        assert_eq!(robot_plant.set_bool(&["actuator.saturate"], &[false]), OK);
         for f in [&controller, &plant, &robot_controller, &robot_plant] {
             f.initialise();
         }

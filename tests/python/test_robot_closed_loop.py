@@ -72,12 +72,9 @@ def test_the_closed_loop_fmu_is_the_two_fmu_loop_under_the_abrupt_fault(ur5, fmi
     assert np.max(np.abs(got[:, :n] - expected_true)) <= 1e-12
     assert np.max(np.abs(got[:, n:] - expected_des)) <= 1e-12
     # And the fault did act inside the FMU: the run leaves the fault-free one at the onset only.
-    # Under CTC, which does not compensate it: the proposed law with the robot's fast observer
-    # (the packager's epsilon) keeps q within 1e-4 of the fault-free run.
-    faulty = run_closed_loop(ur5, "CTC", "abrupt", fmi3=fmi3)
-    free = run_closed_loop(ur5, "CTC", "fault-free", fmi3=fmi3)
+    free = run_closed_loop(ur5, "Proposed", "fault-free", fmi3=fmi3)
     t = np.arange(1, len(got) + 1) * 1e-3
-    apart = np.abs(faulty[:, :n] - free[:, :n]).max(axis=1)
+    apart = np.abs(got[:, :n] - free[:, :n]).max(axis=1)
     assert apart[t <= FAULT].max() == 0.0 and apart[t > FAULT + 0.1].max() > 1e-4
 
 

@@ -37,7 +37,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-from fmpy import read_model_description
 
 from ftc import master, paths
 
@@ -487,7 +486,6 @@ def loop(
     law: str = "Proposed",
     friction: bool = True,
     fault: tuple | None = None,
-    friction_scale: float = 1.0,
 ) -> float:
     """The paper's controller under `law` (paper gains) against the chain's plant (the URDF's
     damping and friction on, unless `friction` is False) on the reference of `reference_of`, with
@@ -495,17 +493,7 @@ def loop(
     largest per-joint RMSE of q - q_des over 1 s <= t <= stop."""
     q0, reference = reference_of(tree, joints)
     n = len(joints)
-    # The plant starts on the reference, at its velocity too, as the core study does
-    # (results/controller_study.md): the runs measure tracking, not the pull-in from rest.
-    _, qdot0, _ = reference(0.0)
     plant = {f"q0[{i}]": q for i, q in enumerate(q0, 1)}
-    plant.update({f"qdot0[{i}]": v for i, v in enumerate(qdot0, 1)})
-    if friction_scale != 1.0:
-        # The plant's friction off the controller's model (the URDF's) by friction_scale.
-        starts = {v.name: v.start for v in read_model_description(str(fmus[1])).modelVariables}
-        for kind in ("viscous", "coulomb"):
-            for i in range(1, n + 1):
-                plant[f"friction.{kind}[{i}]"] = friction_scale * float(starts[f"friction.{kind}[{i}]"])
     if not friction:
         plant.update({f"friction.{kind}[{i}]": 0.0 for kind in ("viscous", "coulomb") for i in range(1, n + 1)})
     if fault is not None:
@@ -601,11 +589,11 @@ def survey(name: str, track: str | None) -> str:
 # --- One row per file: results/robots_all.md (scripts/robots.sh) ----------------------------
 
 STOP, ONSET, THETA = 4.0, 2.0, -8.0  # s, s, rad/s2 (m/s2 on a prismatic joint)
-RESULTS_HEADER = """# Every URDF of {collection} through the packager and its robot controller
+RESULTS_HEADER = """# Every URDF of example-robot-data through the packager and the paper's controller
 
 {summary}
 
-One row per URDF file of {collection} ({count} files), written by `scripts/robots.sh`
+One row per URDF file of example-robot-data ({count} files), written by `scripts/robots.sh`
 (`python -m ftc.studies.survey --results`). The chain of a row:
 
 1. the file's first entry in `ARMS` of python/ftc/studies/survey.py where it has one (an arm on a
@@ -622,31 +610,18 @@ does not stop it; the row says so. A refusal is the packager's first line, with 
 reason was checked true on the file (`truth` in python/ftc/studies/survey.py) or pinocchio refuses the
 file too.
 
-Runs: the two FMI 2.0 FMUs in `ftc.master.simulate` at h = 1 ms for {stop:.0f} s, with the
-FMUs' defaults (issue 22 phase 2, docs/equations.md §16): the controller models the URDF's
-damping and friction (`model.viscous`, `model.coulomb`) and steps its observer exactly, with the
-ε and sample period the packager chose for the chain; the plant's friction is the URDF's, and
-the effort limits are on in both where every joint states one. Friction ±10 %: the plant's
-`friction.viscous` and `friction.coulomb` 10 % above and below the controller's. The reference a sine per
+Runs: the two FMI 2.0 FMUs in `ftc.master.simulate` at h = 1 ms for {stop:.0f} s, the URDF's
+damping and friction on in the plant (its defaults), the paper's gains, the reference a sine per
 joint about the middle of its limits (`reference_of`: amplitude 0.3 rad, 0.05 m on a prismatic
 joint, or a quarter of the range if less; period 4 s; centre 0 for a joint without limits or
-with lower = upper), the plant starting on it at its velocity. RMSE: the largest per-joint RMSE
-of q - q_des over {start:.0f} s <= t <=
+with lower = upper), the plant starting on it. RMSE: the largest per-joint RMSE of q - q_des over {start:.0f} s <= t <=
 {stop:.0f} s (rad; m on a prismatic joint). Fault-free: the proposed law. Abrupt: fault = 2 on
 every joint from t = {onset:.0f} s with abrupt.theta = {theta:g} rad/s2 (the paper's joint-1 size;
-the robot plant's default is 0, no fault) and the paper's abrupt.rate 12 1/s, under CTC, CTC-ESO and
-the proposed law. A chain tracks if its fault-free RMSE is at most {limit:g}; a row that
+the robot plant's default is 0, no fault) and the paper's abrupt.rate 12 1/s, under CTC and
+under the proposed law. A chain tracks if its fault-free RMSE is at most {limit:g}; a row that
 does not also gives the fault-free RMSE of the same run with the plant's `friction.viscous` and
 `friction.coulomb` (the URDF's `<dynamics damping friction>`) set to 0, and the packager's note
 where the damping acts faster than the 1 ms sample period.
-
-Against the core-only study (results/controller_study.md): the FMUs' observer starts the paper's
-way, its velocity estimate at 0 while the plant moves at the reference's velocity, where the
-core study starts the observer on the reference; the transient decays with the slow tracking
-pole (−2.5 1/s) and is not gone at 1 s, so a fault-free RMSE here is above the core's (UR5:
-3e-5 here, 7.5e-7 on the core; the same FMUs give 7.5e-7 over 3 s ≤ t ≤ 6 s). The abrupt runs
-are measured from 1 s here, from the onset there. No row here is run on a reference scaled into
-the effort limits (the core study's second table does that).
 
 {columns}
 """
@@ -656,20 +631,8 @@ COLUMNS = (
     "joints",
     "packaged / refused (why)",
     "fault-free RMSE (proposed)",
-    "plant friction +10 %",
-    "plant friction −10 %",
     "abrupt RMSE CTC",
-    "abrupt RMSE CTC-ESO",
     "abrupt RMSE proposed",
-)
-# The runs of a packaged row, in the order of COLUMNS[4:]: (law, fault, the plant's friction scale).
-RUNS = (
-    ("Proposed", False, 1.0),
-    ("Proposed", False, 1.1),
-    ("Proposed", False, 0.9),
-    ("CTC", True, 1.0),
-    ("CTC_ESO", True, 1.0),
-    ("Proposed", True, 1.0),
 )
 
 
@@ -690,7 +653,7 @@ class Row:
     chain: str = "—"
     joints: str = ""
     result: str = ""
-    rmse: tuple = ()  # one per RUNS
+    rmse: tuple = ()  # fault-free proposed, abrupt CTC, abrupt proposed
     packaged: bool = False
     note: str = ""
     frictionless: float | None = None  # the fault-free RMSE with friction.viscous, .coulomb = 0
@@ -713,8 +676,7 @@ class Row:
                 text += ")"
             return text
 
-        cells = " | ".join(cell(k) for k in range(len(RUNS)))
-        return f"| {self.file} | {self.chain} | {self.joints} | {self.result} | {cells} |"
+        return f"| {self.file} | {self.chain} | {self.joints} | {self.result} | {cell(0)} | {cell(1)} | {cell(2)} |"
 
 
 def text(message: str, urdf: Path) -> str:
@@ -758,8 +720,8 @@ def result_row(folder: Path, file: str) -> Row:
     try:
         with packaged(urdf, base, tip) as fmus:
             row.rmse = tuple(
-                loop(fmus, tree, joints, STOP, law, fault=(ONSET, THETA) if faulty else None, friction_scale=scale)
-                for law, faulty, scale in RUNS
+                loop(fmus, tree, joints, STOP, law, fault=fault)
+                for law, fault in (("Proposed", None), ("CTC", (ONSET, THETA)), ("Proposed", (ONSET, THETA)))
             )
             if not row.tracks:
                 # What keeps it from tracking: the same run without the URDF's joint friction.
@@ -792,17 +754,16 @@ def results(name: str = "example-robot-data") -> tuple[str, float]:
     freed = [r for r in astray if r.frictionless is not None and r.frictionless <= TRACKING_LIMIT]
     summary = (
         f"**{len(files)} files: {len(packaged_rows)} package, {len(tracking_rows)} of them track within "
-        f"{TRACKING_LIMIT:g} (fault-free, proposed law, the FMUs' defaults); {len(refused)} refused "
+        f"{TRACKING_LIMIT:g} (fault-free, proposed law, the URDF's damping on); {len(refused)} refused "
         f"({len(checked)} for a reason checked true of the file).**"
     )
     if astray:
         summary += (
             f" **{len(astray)} package but do not track**; {len(freed)} of those track within {TRACKING_LIMIT:g} "
-            "once the plant's `friction.viscous` and `friction.coulomb` (the URDF's damping and friction) "
-            "are set to 0: their rows give that RMSE."
+            "once the plant's `friction.viscous` and `friction.coulomb` (the URDF's damping and friction, which "
+            "the paper's controller does not model) are set to 0: their rows give that RMSE."
         )
     header = RESULTS_HEADER.format(
-        collection=name,
         summary=summary,
         count=len(files),
         stop=STOP,

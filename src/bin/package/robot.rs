@@ -12,7 +12,6 @@ use super::output::Out;
 use ftc_fmu::core::num::Num;
 use ftc_fmu::fmu::xml::escape;
 use ftc_fmu::models::robot::{self, RobotSpec, Role};
-use ftc_fmu::models::robot_tuning::RobotTuning;
 use ftc_fmu::urdf::shown;
 use sha2::{Digest, Sha256};
 use std::io::Read;
@@ -130,39 +129,19 @@ pub fn describe(spec: &RobotSpec) -> String {
         out.push_str(&format!("note: {note}\n"));
     }
     // The controllers sample at 1 ms by default. The plant integrates any damping (its exponential
-    // step treats the viscous term exactly); the controller models it (docs/equations.md §11, §16).
+    // step treats the viscous term exactly); the controller, which does not model it, may lag.
     let (rate, joint) = r.damping_rate();
     if rate * DEFAULT_SAMPLE_PERIOD > 1.0 {
         let joint = joint
             .map_or(String::new(), |j| format!(", mostly that of {} (damping {})", shown(&j.name), Num(j.damping)));
         out.push_str(&format!(
             "note: the URDF damping acts faster than the 1 ms sample period: M(q)^-1 damping reaches {:.0} 1/s{joint} (a time constant of {:.2} ms); \
-             the plant integrates it exactly and the controller models it (model.viscous, through the sampled inertia) \
-             with its exact observer step (the gains below)\n",
+             the plant integrates it exactly, but the paper's controller, which does not model it, may track this arm only loosely \
+             (set friction.viscous, or tune the controller)\n",
             rate, 1e3 / rate
         ));
     }
-    let tuning = robot::tuning(r);
-    for reason in &tuning.reasons {
-        out.push_str(&format!("gains: {reason}\n"));
-    }
-    out.push_str(&tuning.check_line());
-    out.push('\n');
     out
-}
-
-/// The controller's documentation section on its gains: what the packager chose, why, and the check.
-fn gains_section(tuning: &RobotTuning) -> String {
-    let reasons: String = tuning.reasons.iter().map(|r| format!("<li>{}</li>\n", escape(r))).collect();
-    format!(
-        "<h2>Gains (chosen by the packager)</h2>\n<p>Start values chosen from the chain (docs/equations.md sections 14 and 16): \
-         <code>epsilon</code> = {}, <code>sample_period</code> = {} s, <code>observer_discretisation</code> = 1 (exact), \
-         <code>model.viscous</code>, <code>model.coulomb</code> the URDF's; every one is a parameter to override.</p>\n\
-         <ul>\n{reasons}</ul>\n<p>{}</p>\n",
-        Num(tuning.epsilon),
-        Num(tuning.sample_period),
-        escape(&tuning.check_line())
-    )
 }
 
 /// The resource that says which URDF file an FMU was packaged from, so that two files of the
@@ -308,16 +287,11 @@ pub fn fmus(
         (robot::SETTINGS_RESOURCE.to_string(), spec.settings().into_bytes()),
         (SOURCE_RESOURCE.to_string(), source.recorded()),
     ];
-    let tuning = robot::tuning(&spec.robot);
     let mut archives = Vec::new();
     for role in Role::ALL {
         let interface = robot::interface(role, spec);
         let overview = overview(role, spec);
-        let mut sections = joints_section(spec);
-        if role != Role::Plant {
-            sections.push_str(&gains_section(&tuning));
-        }
-        let page = Page { overview: &overview, sections, platforms };
+        let page = Page { overview: &overview, sections: joints_section(spec), platforms };
         for edition in Edition::ALL {
             let d = &interface.description;
             let bytes = fmu::archive(edition, d, &page, binaries, &resources)?;

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="ThreeJointPlant"
-  instantiationToken="{40b89510-84a5-669e-8569-ba9f4a008013}+scalars"
+  instantiationToken="{6b544863-be49-fc01-b990-193aa7b334bc}+scalars"
   description="Rigid-body model with friction and injected actuator faults for the 3-joint arm three_joint_arm (three_joint_arm.urdf, chain base to forearm)"
   author="ftc-fmu"
   version="0.1.0"
@@ -102,7 +102,7 @@
     <Float64 name="sensor.resolution[1]" valueReference="46" description="Encoder resolution of joint 1: the measured position is rounded to a multiple of it after the noise (0 = ideal) (base_yaw)" causality="parameter" variability="fixed" unit="rad" min="0" start="0"/>
     <Float64 name="sensor.resolution[2]" valueReference="47" description="Encoder resolution of joint 2: the measured position is rounded to a multiple of it after the noise (0 = ideal) (shoulder)" causality="parameter" variability="fixed" unit="rad" min="0" start="0"/>
     <Float64 name="sensor.resolution[3]" valueReference="48" description="Encoder resolution of joint 3: the measured position is rounded to a multiple of it after the noise (0 = ideal) (extension)" causality="parameter" variability="fixed" unit="m" min="0" start="0"/>
-    <Boolean name="actuator.saturate" valueReference="49" description="The actuators clip the torque input to [-actuator.tau_max, actuator.tau_max]" causality="parameter" variability="fixed" start="true"/>
+    <Boolean name="actuator.saturate" valueReference="49" description="The actuators clip the torque input to [-actuator.tau_max, actuator.tau_max]" causality="parameter" variability="fixed" start="false"/>
     <Float64 name="actuator.tau_max[1]" valueReference="50" description="Torque limit of the actuator of joint 1 (when actuator.saturate) (base_yaw)" causality="parameter" variability="fixed" unit="N.m" min="0" start="40"/>
     <Float64 name="actuator.tau_max[2]" valueReference="51" description="Torque limit of the actuator of joint 2 (when actuator.saturate) (shoulder)" causality="parameter" variability="fixed" unit="N.m" min="0" start="30"/>
     <Float64 name="actuator.tau_max[3]" valueReference="52" description="Torque limit of the actuator of joint 3 (when actuator.saturate) (extension)" causality="parameter" variability="fixed" unit="N" min="0" start="100"/>
